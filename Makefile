@@ -1,0 +1,32 @@
+# Two entry points that do all the set-up on a fresh machine:
+#   make demo   create .venv, install, build the FMUs, run the demo scenario
+#   make test   the same set-up, then the whole test suite
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+
+.PHONY: demo test fmus lint clean
+
+$(STAMP): pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e ".[test]"
+	touch $(STAMP)
+
+fmus: $(STAMP)
+	$(BIN)/auv-fmi build --out fmus
+
+demo: fmus
+	$(BIN)/auv-fmi plant-demo --fmu fmus/AUVPlant.fmu
+
+# pytest exits 5 when it collected no test; that is a failure here like any non-zero code.
+test: fmus
+	$(BIN)/ruff check .
+	$(BIN)/python -m pytest
+
+lint: $(STAMP)
+	$(BIN)/ruff check .
+
+clean:
+	rm -rf $(VENV) fmus/*.fmu results .pytest_cache .ruff_cache

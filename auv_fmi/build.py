@@ -1,0 +1,110 @@
+"""Build the project's FMUs with pythonfmu, then install the status bridge.
+
+Each FMU is built by pythonfmu's own command line in a child process, so that the slave
+modules imported while building do not stay in this interpreter, where a later FMU load
+would reuse them instead of the FMU's own resources.
+"""
+
+from __future__ import annotations
+
+import logging
+import shutil
+import subprocess
+import sys
+import tempfile
+import zipfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import fmpy
+
+log = logging.getLogger(__name__)
+
+ROOT = Path(__file__).resolve().parent.parent
+COMMON = ROOT / "fmu_common"
+BRIDGE_SOURCE = COMMON / "status_bridge.c"
+BRIDGE_INNER = "pythonfmu-export.so"  # must match INNER_NAME in status_bridge.c
+
+
+@dataclass(frozen=True)
+class FmuSpec:
+    """One FMU of the project: its model identifier, slave script and packages it needs."""
+
+    identifier: str
+    script: Path
+    packages: tuple[Path, ...]
+
+
+FMUS = (
+    FmuSpec("AUVPlant", ROOT / "plant_fmu" / "slave_auvplant.py", (ROOT / "plant_fmu", COMMON)),
+    FmuSpec("HelixReference", ROOT / "reference_fmu" / "slave_helixreference.py",
+            (ROOT / "reference_fmu", COMMON)),
+)
+
+
+class BuildError(RuntimeError):
+    """An FMU could not be built."""
+
+
+def build_pythonfmu(spec: FmuSpec, out: Path, options: tuple[str, ...] = ()) -> Path:
+    """Run ``pythonfmu build`` for ``spec`` into ``out``; return the FMU path."""
+    out.mkdir(parents=True, exist_ok=True)
+    command = [sys.executable, "-m", "pythonfmu", "build", "-f", str(spec.script),
+               "-d", str(out), *options, *map(str, spec.packages)]
+    done = subprocess.run(command, capture_output=True, text=True, cwd=ROOT)
+    fmu = out / f"{spec.identifier}.fmu"
+    if done.returncode != 0 or not fmu.exists():
+        raise BuildError(f"pythonfmu could not build {fmu}:\n{done.stdout}{done.stderr}")
+    return fmu
+
+
+def compile_bridge(workdir: Path) -> Path | None:
+    """Compile status_bridge.c for this platform; None if that is not possible here."""
+    compiler = shutil.which("cc") or shutil.which("gcc")
+    if not sys.platform.startswith("linux") or compiler is None:
+        log.warning("no C compiler (or not Linux): FMUs are built without the status bridge; "
+                    "their errors show as fmi2Discard instead of fmi2Error")
+        return None
+    target = workdir / "status_bridge.so"
+    include = Path(fmpy.__file__).parent / "c-code"
+    command = [compiler, "-O2", "-Wall", "-shared", "-fPIC", f"-I{include}",
+               "-o", str(target), str(BRIDGE_SOURCE), "-ldl"]
+    done = subprocess.run(command, capture_output=True, text=True)
+    if done.returncode != 0:
+        raise BuildError(f"cannot compile {BRIDGE_SOURCE}:\n{done.stderr}")
+    return target
+
+
+def install_bridge(fmu: Path, identifier: str, bridge: Path) -> None:
+    """Put ``bridge`` in front of pythonfmu's linux64 binary inside ``fmu``."""
+    binary = f"binaries/linux64/{identifier}.so"
+    inner = f"binaries/linux64/{BRIDGE_INNER}"
+    with zipfile.ZipFile(fmu) as source:
+        entries = [(info, source.read(info)) for info in source.infolist()]
+    names = {info.filename for info, _ in entries}
+    if binary not in names or inner in names:
+        raise BuildError(f"{fmu}: unexpected layout for the status bridge ({binary})")
+    temporary = fmu.with_suffix(".tmp")
+    with zipfile.ZipFile(temporary, "w", zipfile.ZIP_DEFLATED) as target:
+        for info, data in entries:
+            if info.filename == binary:
+                target.writestr(inner, data)
+                target.write(bridge, binary)
+            else:
+                target.writestr(info, data)
+    temporary.replace(fmu)
+
+
+def build_all(out: Path, specs: tuple[FmuSpec, ...] = FMUS, status_bridge: bool = True
+              ) -> list[Path]:
+    """Build every FMU in ``specs`` into ``out``, with the status bridge where it can be
+    compiled (unless ``status_bridge`` is False); return their paths."""
+    built = []
+    with tempfile.TemporaryDirectory(prefix="auv_fmi_build_") as workdir:
+        bridge = compile_bridge(Path(workdir)) if status_bridge else None
+        for spec in specs:
+            fmu = build_pythonfmu(spec, out)
+            if bridge is not None:
+                install_bridge(fmu, spec.identifier, bridge)
+            built.append(fmu)
+    return built

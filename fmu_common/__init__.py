@@ -1,0 +1,1 @@
+"""Pieces shared by the project's pythonfmu slaves; packed into every FMU's resources."""

@@ -1,0 +1,107 @@
+"""Error-safe base class for the project's pythonfmu slaves.
+
+pythonfmu 0.7 turns a Python exception raised in any FMI callback into fmi2Fatal and drops
+the Python object; calling that instance again (even fmi2Terminate) can crash the host.
+:class:`GuardedSlave` therefore never lets an exception escape from initialisation or a step:
+
+* the error is logged through the FMU logger with status fmi2Error, naming what failed;
+* the instance enters an error state: ``do_step`` returns False from then on, which
+  pythonfmu reports as fmi2Discard, and the instance stays alive for terminate/free;
+* the native status bridge (``status_bridge.c``), which ``auv-fmi build`` installs as the
+  FMU's binary in front of pythonfmu's, reads that state through a hidden value reference
+  (:data:`STATUS_VR`) after fmi2ExitInitializationMode and after a discarded fmi2DoStep, and
+  returns fmi2Error to the host. Without the bridge (no C compiler at build time) the same
+  failure shows up as fmi2Discard at the first step, with the same log message.
+
+The class statement of a slave must read ``class Name(Fmi2Slave):`` for pythonfmu's loader to
+find it, so the slave scripts import this class under that name.
+"""
+
+from __future__ import annotations
+
+import traceback
+from abc import abstractmethod
+
+from pythonfmu import Fmi2Causality, Fmi2Initial, Fmi2Slave, Fmi2Variability, Real
+from pythonfmu.enums import Fmi2Status
+
+from fmu_common.validate import InputError, ParameterError
+
+#: Value reference, outside every model's range, through which the status bridge reads the
+#: slave's status (an fmi2Status as Integer). It is not listed in modelDescription.xml.
+STATUS_VR = 2**31 - 1
+
+
+class GuardedSlave(Fmi2Slave):
+    """A pythonfmu slave whose initialisation and steps fail with a status, never a crash.
+
+    Subclasses implement :meth:`initialize` (validate parameters, build the core, compute
+    the initial outputs) and :meth:`step` (advance the core from ``t`` to ``t + h``).
+    """
+
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        self._status = Fmi2Status.ok
+
+    # -- registration helpers: every variable gets an explicit causality and variability --
+    def add_parameter(self, name: str, value: float, description: str) -> None:
+        """Register a fixed Real parameter stored in attribute ``name``."""
+        setattr(self, name, float(value))
+        self.register_variable(Real(name, causality=Fmi2Causality.parameter,
+                                    variability=Fmi2Variability.fixed, description=description))
+
+    def add_input(self, name: str, value: float, description: str) -> None:
+        """Register a continuous Real input stored in attribute ``name``."""
+        setattr(self, name, float(value))
+        self.register_variable(Real(name, causality=Fmi2Causality.input,
+                                    variability=Fmi2Variability.continuous,
+                                    description=description))
+
+    def add_output(self, name: str, value: float, description: str) -> None:
+        """Register a continuous Real output with ``initial=exact`` stored in ``name``."""
+        setattr(self, name, float(value))
+        self.register_variable(Real(name, causality=Fmi2Causality.output,
+                                    variability=Fmi2Variability.continuous,
+                                    initial=Fmi2Initial.exact, description=description))
+
+    # -- hooks for subclasses --
+    def initialize(self) -> None:
+        """Validate parameters and prepare the model; raise ParameterError if invalid."""
+
+    @abstractmethod
+    def step(self, t: float, h: float) -> None:
+        """Advance the model from ``t`` to ``t + h``; raise InputError on a bad input."""
+
+    # -- FMI callbacks --
+    def exit_initialization_mode(self):
+        self._guard("initialisation", self.initialize)
+
+    def do_step(self, current_time: float, step_size: float) -> bool:
+        if self._status >= Fmi2Status.error:
+            self.log(f"doStep at t = {current_time:.6g} s refused: the instance is in the "
+                     "error state after an earlier error", Fmi2Status.error)
+            return False
+        return self._guard("doStep", self.step, current_time, step_size)
+
+    def get_integer(self, vrs):
+        if len(vrs) == 1 and vrs[0] == STATUS_VR:
+            return [int(self._status)]
+        return super().get_integer(vrs)
+
+    def fail(self, message: str) -> None:
+        """Log ``message`` with status fmi2Error and put the instance in the error state."""
+        self._status = Fmi2Status.error
+        self.log(message, Fmi2Status.error)
+
+    def _guard(self, what: str, function, *args) -> bool:
+        try:
+            function(*args)
+        except (ParameterError, InputError) as error:
+            self.fail(f"{self.modelName} '{self.instance_name}': {what} failed: {error}")
+        except Exception as error:  # any other exception would become fmi2Fatal
+            detail = "".join(traceback.format_exception(type(error), error, error.__traceback__))
+            self.fail(f"{self.modelName} '{self.instance_name}': {what} failed with "
+                      f"{type(error).__name__}: {error}\n{detail}")
+        else:
+            return True
+        return False

@@ -1,0 +1,137 @@
+/*
+ * Status bridge: the FMU's binary, in front of pythonfmu's own library.
+ *
+ * pythonfmu 0.7 can only report a Python-side failure as fmi2Fatal (an exception, after
+ * which the instance is gone) or as fmi2Discard (do_step returned False). An FMI host
+ * expects fmi2Error for an invalid parameter or input. This library forwards every FMI 2.0
+ * call to pythonfmu's library, which `auv-fmi build` ships beside it as
+ * "pythonfmu-export.so", and after fmi2ExitInitializationMode, and after a discarded
+ * fmi2DoStep, it reads the slave's own status through a hidden Integer value reference
+ * (fmu_common.slave.STATUS_VR) and returns it when it is worse than the call's.
+ * No other call is touched, so the fast path costs nothing.
+ */
+#define _GNU_SOURCE
+#include <dlfcn.h>
+#include <limits.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "fmi2Functions.h"
+
+#define STATUS_VR ((fmi2ValueReference)2147483647u)
+#define INNER_NAME "pythonfmu-export.so"
+
+static void *inner = NULL;
+
+#define FMI_FUNCTIONS(X) \
+    X(GetTypesPlatform) X(GetVersion) X(SetDebugLogging) X(Instantiate) X(FreeInstance) \
+    X(SetupExperiment) X(EnterInitializationMode) X(ExitInitializationMode) X(Terminate) \
+    X(Reset) X(GetReal) X(GetInteger) X(GetBoolean) X(GetString) X(SetReal) X(SetInteger) \
+    X(SetBoolean) X(SetString) X(GetFMUstate) X(SetFMUstate) X(FreeFMUstate) \
+    X(SerializedFMUstateSize) X(SerializeFMUstate) X(DeSerializeFMUstate) \
+    X(GetDirectionalDerivative) X(SetRealInputDerivatives) X(GetRealOutputDerivatives) \
+    X(DoStep) X(CancelStep) X(GetStatus) X(GetRealStatus) X(GetIntegerStatus) \
+    X(GetBooleanStatus) X(GetStringStatus)
+
+#define DECLARE(name) static fmi2##name##TYPE *p_##name = NULL;
+FMI_FUNCTIONS(DECLARE)
+
+/* Load pythonfmu's library from the folder this library was loaded from. */
+static int load_inner(const fmi2CallbackFunctions *functions, fmi2String instanceName)
+{
+    Dl_info info;
+    char path[PATH_MAX];
+    char *slash;
+    if (inner != NULL) return 1;
+    if (dladdr((void *)&load_inner, &info) == 0 || info.dli_fname == NULL) return 0;
+    if (strlen(info.dli_fname) >= sizeof(path)) return 0;
+    strcpy(path, info.dli_fname);
+    slash = strrchr(path, '/');
+    if (slash == NULL || (size_t)(slash - path) + 1 + sizeof(INNER_NAME) > sizeof(path)) return 0;
+    strcpy(slash + 1, INNER_NAME);
+    inner = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    if (inner == NULL) {
+        if (functions != NULL && functions->logger != NULL)
+            functions->logger(functions->componentEnvironment, instanceName, fmi2Fatal, "logStatusFatal",
+                              "status bridge: cannot load %s: %s", path, dlerror());
+        return 0;
+    }
+#define RESOLVE(name) p_##name = (fmi2##name##TYPE *)dlsym(inner, "fmi2" #name);
+    FMI_FUNCTIONS(RESOLVE)
+    return p_Instantiate != NULL && p_DoStep != NULL && p_GetInteger != NULL;
+}
+
+/* The slave's own status, or fmi2OK if it cannot be read. */
+static fmi2Status slave_status(fmi2Component c)
+{
+    fmi2ValueReference vr = STATUS_VR;
+    fmi2Integer value = fmi2OK;
+    if (p_GetInteger(c, &vr, 1, &value) != fmi2OK) return fmi2OK;
+    return (value > fmi2OK && value <= fmi2Fatal) ? (fmi2Status)value : fmi2OK;
+}
+
+static fmi2Status worse(fmi2Status a, fmi2Status b) { return a > b ? a : b; }
+
+const char *fmi2GetTypesPlatform(void) { return fmi2TypesPlatform; }
+const char *fmi2GetVersion(void) { return fmi2Version; }
+
+fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String fmuGUID,
+                              fmi2String fmuResourceLocation, const fmi2CallbackFunctions *functions,
+                              fmi2Boolean visible, fmi2Boolean loggingOn)
+{
+    if (!load_inner(functions, instanceName)) return NULL;
+    return p_Instantiate(instanceName, fmuType, fmuGUID, fmuResourceLocation, functions, visible, loggingOn);
+}
+
+fmi2Status fmi2ExitInitializationMode(fmi2Component c)
+{
+    fmi2Status status = p_ExitInitializationMode(c);
+    return status == fmi2OK ? worse(status, slave_status(c)) : status;
+}
+
+fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean noSetFMUStatePriorToCurrentPoint)
+{
+    fmi2Status status = p_DoStep(c, t, h, noSetFMUStatePriorToCurrentPoint);
+    return status == fmi2Discard ? worse(status, slave_status(c)) : status;
+}
+
+/* Every other function is forwarded unchanged. */
+#define FORWARD(name, params, args) \
+    fmi2Status fmi2##name params { return p_##name ? p_##name args : fmi2Error; }
+
+void fmi2FreeInstance(fmi2Component c) { if (p_FreeInstance) p_FreeInstance(c); }
+FORWARD(SetDebugLogging, (fmi2Component c, fmi2Boolean on, size_t n, const fmi2String cat[]), (c, on, n, cat))
+FORWARD(SetupExperiment, (fmi2Component c, fmi2Boolean td, fmi2Real tol, fmi2Real t0, fmi2Boolean sd, fmi2Real t1),
+        (c, td, tol, t0, sd, t1))
+FORWARD(EnterInitializationMode, (fmi2Component c), (c))
+FORWARD(Terminate, (fmi2Component c), (c))
+FORWARD(Reset, (fmi2Component c), (c))
+FORWARD(GetReal, (fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Real v[]), (c, vr, n, v))
+FORWARD(GetInteger, (fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Integer v[]), (c, vr, n, v))
+FORWARD(GetBoolean, (fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Boolean v[]), (c, vr, n, v))
+FORWARD(GetString, (fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2String v[]), (c, vr, n, v))
+FORWARD(SetReal, (fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Real v[]), (c, vr, n, v))
+FORWARD(SetInteger, (fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Integer v[]), (c, vr, n, v))
+FORWARD(SetBoolean, (fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Boolean v[]), (c, vr, n, v))
+FORWARD(SetString, (fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2String v[]), (c, vr, n, v))
+FORWARD(GetFMUstate, (fmi2Component c, fmi2FMUstate *s), (c, s))
+FORWARD(SetFMUstate, (fmi2Component c, fmi2FMUstate s), (c, s))
+FORWARD(FreeFMUstate, (fmi2Component c, fmi2FMUstate *s), (c, s))
+FORWARD(SerializedFMUstateSize, (fmi2Component c, fmi2FMUstate s, size_t *n), (c, s, n))
+FORWARD(SerializeFMUstate, (fmi2Component c, fmi2FMUstate s, fmi2Byte b[], size_t n), (c, s, b, n))
+FORWARD(DeSerializeFMUstate, (fmi2Component c, const fmi2Byte b[], size_t n, fmi2FMUstate *s), (c, b, n, s))
+FORWARD(GetDirectionalDerivative,
+        (fmi2Component c, const fmi2ValueReference u[], size_t nu, const fmi2ValueReference z[], size_t nz,
+         const fmi2Real dv[], fmi2Real dz[]), (c, u, nu, z, nz, dv, dz))
+FORWARD(SetRealInputDerivatives,
+        (fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Integer o[], const fmi2Real v[]),
+        (c, vr, n, o, v))
+FORWARD(GetRealOutputDerivatives,
+        (fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Integer o[], fmi2Real v[]),
+        (c, vr, n, o, v))
+FORWARD(CancelStep, (fmi2Component c), (c))
+FORWARD(GetStatus, (fmi2Component c, const fmi2StatusKind k, fmi2Status *v), (c, k, v))
+FORWARD(GetRealStatus, (fmi2Component c, const fmi2StatusKind k, fmi2Real *v), (c, k, v))
+FORWARD(GetIntegerStatus, (fmi2Component c, const fmi2StatusKind k, fmi2Integer *v), (c, k, v))
+FORWARD(GetBooleanStatus, (fmi2Component c, const fmi2StatusKind k, fmi2Boolean *v), (c, k, v))
+FORWARD(GetStringStatus, (fmi2Component c, const fmi2StatusKind k, fmi2String *v), (c, k, v))

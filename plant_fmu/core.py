@@ -1,0 +1,135 @@
+"""The 4-DOF AUV of the paper, eqs (1)-(4), with the corrections of ERRATA.md.
+
+State (x, y, z, psi, u, v, r, w): world position, heading, body velocities. Inputs: surge
+force tau_u, yaw moment tau_r, heave force tau_w (no sway thrust: underactuated), plus
+external body-frame forces ext_* for a current or wave model. Written with plain floats, not
+numpy: for eight states, scalar arithmetic is several times faster than tiny arrays.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, field
+
+from fmu_common.validate import finite, nonnegative, positive
+
+STATE_NAMES = ("x", "y", "z", "psi", "u", "v", "r", "w")
+
+State = tuple[float, float, float, float, float, float, float, float]
+
+
+@dataclass(frozen=True)
+class VehicleParameters:
+    """Masses (with added mass), damping and net weight.
+
+    Defaults: the heavy underactuated vehicle of K. D. Do and Z. P. Jiang (surge, sway, yaw
+    as published); heave mass and damping taken equal to sway and W = -5 N (z down, so
+    slightly buoyant) are this project's assumptions (ERRATA.md, "Table I is missing").
+    """
+
+    m_u: float = 215.0  # kg
+    m_v: float = 265.0  # kg
+    m_r: float = 80.0  # kg m^2
+    m_w: float = 265.0  # kg
+    k_u: float = 70.0  # N s/m
+    k_uu: float = 100.0  # N s^2/m^2
+    k_v: float = 100.0
+    k_vv: float = 200.0
+    k_r: float = 100.0  # N m s/rad
+    k_rr: float = 100.0  # N m s^2/rad^2
+    k_w: float = 100.0
+    k_ww: float = 200.0
+    W: float = -5.0  # N, enters the heave equation as +W, eq (3) with g(X) = [0, 0, 0, -W]
+
+    def __post_init__(self) -> None:
+        for name in ("m_u", "m_v", "m_r", "m_w"):
+            positive(name, getattr(self, name))
+        for name in ("k_u", "k_uu", "k_v", "k_vv", "k_r", "k_rr", "k_w", "k_ww"):
+            nonnegative(name, getattr(self, name))
+        finite("W", self.W)
+
+
+@dataclass(frozen=True)
+class Disturbance:
+    """Constant world-frame disturbance sigma (enters through J^-1, eq 3) and the
+    time-varying body-frame disturbance Delta_i = delta_i cos(delta_omega t).
+
+    Defaults: the paper's scenario, Section IV.
+    """
+
+    sigma_u: float = 10.0  # N, world x
+    sigma_v: float = 10.0  # N, world y
+    sigma_r: float = 0.0  # N m
+    sigma_w: float = 5.0  # N, world z
+    delta_u: float = 10.0  # N
+    delta_v: float = 10.0  # N
+    delta_r: float = 0.0  # N m
+    delta_w: float = 5.0  # N
+    delta_omega: float = 0.5  # rad/s
+
+    def __post_init__(self) -> None:
+        for name, value in asdict(self).items():
+            finite(name, value)
+
+
+@dataclass
+class AUVPlantModel:
+    """Integrates eqs (1)-(4) with fixed-step RK4, inputs held over each step.
+
+    ``step(t, h, ...)`` uses ceil(h / h_max) equal sub-steps, so the result for a given
+    communication step does not depend on how the host chose h beyond that count.
+    """
+
+    vehicle: VehicleParameters = field(default_factory=VehicleParameters)
+    disturbance: Disturbance = field(default_factory=Disturbance)
+    state: State = (0.0,) * 8
+    h_max: float = 0.001
+
+    def __post_init__(self) -> None:
+        positive("h_max", self.h_max)
+        if len(self.state) != 8:
+            raise ValueError(f"state must have 8 entries {STATE_NAMES}, got {len(self.state)}")
+        self.state = tuple(finite(f"{n}0", v) for n, v in zip(STATE_NAMES, self.state))
+
+    def derivatives(self, t: float, state: State, tau_u: float, tau_r: float, tau_w: float,
+                    ext: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)) -> State:
+        """Time derivative of the state: eq (1)-(2) kinematics and eq (3)-(4) dynamics."""
+        p, d = self.vehicle, self.disturbance
+        _, _, _, psi, u, v, r, w = state
+        c, s = math.cos(psi), math.sin(psi)
+        wave = math.cos(d.delta_omega * t)
+        # D(nu) = diag(k_i + k_|i|i |i|)
+        d_u = p.k_u + p.k_uu * abs(u)
+        d_v = p.k_v + p.k_vv * abs(v)
+        d_r = p.k_r + p.k_rr * abs(r)
+        d_w = p.k_w + p.k_ww * abs(w)
+        # eq (3): M nudot = -C(nu) nu - D(nu) nu - g + tau + J^T sigma + Delta (+ ext)
+        udot = (p.m_v * v * r - d_u * u + tau_u + d.sigma_u * c + d.sigma_v * s
+                + d.delta_u * wave + ext[0]) / p.m_u
+        vdot = (-p.m_u * u * r - d_v * v - d.sigma_u * s + d.sigma_v * c
+                + d.delta_v * wave + ext[1]) / p.m_v
+        rdot = ((p.m_u - p.m_v) * u * v - d_r * r + tau_r + d.sigma_r
+                + d.delta_r * wave + ext[2]) / p.m_r
+        wdot = (-d_w * w + p.W + tau_w + d.sigma_w + d.delta_w * wave + ext[3]) / p.m_w
+        # eq (1)-(2): Xdot = J(psi) nu
+        return (u * c - v * s, u * s + v * c, w, r, udot, vdot, rdot, wdot)
+
+    def step(self, t: float, h: float, tau_u: float, tau_r: float, tau_w: float,
+             ext: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)) -> State:
+        """Advance the state from t to t + h with inputs held constant; return the new state."""
+        n = max(1, math.ceil(h / self.h_max - 1e-9))
+        dt = h / n
+        f = self.derivatives
+        y = self.state
+        for i in range(n):
+            ti = t + i * dt
+            k1 = f(ti, y, tau_u, tau_r, tau_w, ext)
+            k2 = f(ti + 0.5 * dt, tuple(a + 0.5 * dt * b for a, b in zip(y, k1)),
+                   tau_u, tau_r, tau_w, ext)
+            k3 = f(ti + 0.5 * dt, tuple(a + 0.5 * dt * b for a, b in zip(y, k2)),
+                   tau_u, tau_r, tau_w, ext)
+            k4 = f(ti + dt, tuple(a + dt * b for a, b in zip(y, k3)), tau_u, tau_r, tau_w, ext)
+            y = tuple(a + dt / 6.0 * (b1 + 2.0 * b2 + 2.0 * b3 + b4)
+                      for a, b1, b2, b3, b4 in zip(y, k1, k2, k3, k4))
+        self.state = y
+        return y

@@ -1,0 +1,35 @@
+"""Shared fixtures: the project's FMUs, built once per test session from the current source."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from auv_fmi.build import build_all
+from tests.fmu_tools import Instance
+
+
+@pytest.fixture(scope="session")
+def fmu_dir(tmp_path_factory) -> Path:
+    """A folder with every FMU that ``auv-fmi build`` makes, built from this checkout."""
+    out = tmp_path_factory.mktemp("fmus")
+    build_all(out)
+    return out
+
+
+@pytest.fixture
+def open_fmu(fmu_dir):
+    """Factory: ``open_fmu("AUVPlant", "name", m_u=100.0)`` gives an instantiated
+    :class:`Instance` with those start values set; every instance is freed afterwards."""
+    opened: list[Instance] = []
+
+    def factory(identifier: str, instance_name: str = "instance", **start_values) -> Instance:
+        instance = Instance(fmu_dir / f"{identifier}.fmu", instance_name)
+        opened.append(instance)
+        instance.set(**start_values)
+        return instance
+
+    yield factory
+    for instance in reversed(opened):
+        instance.close()

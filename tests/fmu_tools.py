@@ -1,0 +1,72 @@
+"""A small wrapper over fmpy's FMU2Slave for the tests: names instead of value references,
+status codes instead of exceptions, and the FMU's log messages."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+from fmpy import extract, read_model_description
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import FMU2Slave
+
+from master.fmi_logging import FmuLog
+
+
+class Instance:
+    """One co-simulation instance of an FMU, driven call by call."""
+
+    def __init__(self, fmu: Path, instance_name: str = "instance"):
+        self.description = read_model_description(str(fmu))
+        self.variables = {v.name: v for v in self.description.modelVariables}
+        self.unzipped = extract(str(fmu))
+        self.log = FmuLog(instance_name)
+        self.slave = FMU2Slave(guid=self.description.guid, unzipDirectory=self.unzipped,
+                               modelIdentifier=self.description.coSimulation.modelIdentifier,
+                               instanceName=instance_name)
+        self.slave.instantiate(callbacks=self.log.callbacks, loggingOn=True)
+        self.alive = True
+        self.time = 0.0
+
+    def vr(self, name: str) -> int:
+        return self.variables[name].valueReference
+
+    def set(self, **values: float) -> None:
+        for name, value in values.items():
+            if self.variables[name].type == "Boolean":
+                self.slave.setBoolean([self.vr(name)], [bool(value)])
+            else:
+                self.slave.setReal([self.vr(name)], [float(value)])
+
+    def get(self, *names: str) -> list[float]:
+        return self.slave.getReal([self.vr(n) for n in names])
+
+    def initialize(self, start_time: float = 0.0) -> int:
+        """Set up, enter and exit initialisation; return the fmi2Status of the exit call."""
+        self.time = start_time
+        self.slave.setupExperiment(startTime=start_time)
+        self.slave.enterInitializationMode()
+        return self._call(self.slave.exitInitializationMode)
+
+    def step(self, h: float) -> int:
+        """One fmi2DoStep from the current time; return its fmi2Status."""
+        status = self._call(self.slave.doStep, self.time, h)
+        if status == 0:
+            self.time += h
+        return status
+
+    def _call(self, function, *args) -> int:
+        try:
+            function(*args)
+        except FMICallException as error:
+            if error.status >= 4:
+                self.alive = False  # never call a dead pythonfmu instance again
+            return error.status
+        return 0
+
+    def close(self) -> None:
+        if self.alive:
+            self.slave.terminate()
+            self.slave.freeInstance()
+            self.alive = False
+        shutil.rmtree(self.unzipped, ignore_errors=True)
