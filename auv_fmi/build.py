@@ -39,6 +39,8 @@ FMUS = (
     FmuSpec("AUVPlant", ROOT / "plant_fmu" / "slave_auvplant.py", (ROOT / "plant_fmu", COMMON)),
     FmuSpec("HelixReference", ROOT / "reference_fmu" / "slave_helixreference.py",
             (ROOT / "reference_fmu", COMMON)),
+    FmuSpec("ARCController", ROOT / "controller_fmu" / "slave_arccontroller.py",
+            (ROOT / "controller_fmu", COMMON)),
 )
 
 

@@ -22,7 +22,7 @@ from __future__ import annotations
 import traceback
 from abc import abstractmethod
 
-from pythonfmu import Fmi2Causality, Fmi2Initial, Fmi2Slave, Fmi2Variability, Real
+from pythonfmu import Boolean, Fmi2Causality, Fmi2Initial, Fmi2Slave, Fmi2Variability, Real
 from pythonfmu.enums import Fmi2Status
 
 from fmu_common.validate import InputError, ParameterError
@@ -49,6 +49,13 @@ class GuardedSlave(Fmi2Slave):
         setattr(self, name, float(value))
         self.register_variable(Real(name, causality=Fmi2Causality.parameter,
                                     variability=Fmi2Variability.fixed, description=description))
+
+    def add_boolean_parameter(self, name: str, value: bool, description: str) -> None:
+        """Register a fixed Boolean parameter stored in attribute ``name``."""
+        setattr(self, name, bool(value))
+        self.register_variable(Boolean(name, causality=Fmi2Causality.parameter,
+                                       variability=Fmi2Variability.fixed,
+                                       description=description))
 
     def add_input(self, name: str, value: float, description: str) -> None:
         """Register a continuous Real input stored in attribute ``name``."""

@@ -1,0 +1,207 @@
+"""The adaptive robust controller (ARC) with backstepping of the paper's Section III,
+with the corrections of ERRATA.md. FMI-free: usable in-process.
+
+Sampling convention: the controller is a discrete-time system. ``step(t, h, state, ref)``
+takes the measurements and the reference sampled at the same instant t, first updates the
+regression filters and the estimates with the data of the interval that ended at t (the
+thrust applied over it was the one held since the previous sample), then computes the
+thrust for t, which the caller holds over [t, t + h] (zero-order hold).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from controller_fmu.adaptation import RLSEstimator, regression
+from controller_fmu.filters import CommandFilter, RegressionFilter
+from controller_fmu.guidance import (
+    blend_angles,
+    clamp,
+    safe_inverse,
+    sideslip,
+    soft_switch,
+    wrap,
+)
+from controller_fmu.parameters import THETA_NAMES, ARCParameters
+
+STATE_INPUTS = ("x", "y", "z", "psi", "u", "v", "r", "w")
+REFERENCE_INPUTS = ("x_d", "y_d", "z_d", "dx_d", "dy_d", "dz_d", "ddx_d", "ddy_d", "ddz_d",
+                    "dddx_d", "dddy_d", "dddz_d")
+ESTIMATE_OUTPUTS = tuple(f"{name}_hat" for name in THETA_NAMES)
+OUTPUTS = ("tau_u", "tau_r", "tau_w", *ESTIMATE_OUTPUTS, "stage", "rho_e", "gamma_e", "z_e",
+           "e_u", "e_r", "e_w")
+
+
+@dataclass(frozen=True)
+class Objectives:
+    """Errors and bounded virtual controls at one sample."""
+
+    stage: float  # soft-switch weight sigma: 1 approaching, 0 tracking
+    rho_e: float
+    gamma_e: float
+    z_e: float
+    x_eb: float
+    alpha_u: float
+    alpha_r: float
+    alpha_w: float
+    beta: float
+
+
+class ARCController:
+    """ARC + backstepping trajectory-tracking controller for the 4-DOF AUV."""
+
+    def __init__(self, params: ARCParameters | None = None):
+        self.p = p = params or ARCParameters()
+        self.rls = RLSEstimator(p.vector("_hat0"), p.vector("_min"), p.vector("_max"),
+                                p.vector("Gamma0"), p.mu, p.kappa, p.lambda_M)
+        self.span = tuple(hi - lo for lo, hi in zip(p.vector("_min"), p.vector("_max")))
+        self.filters = tuple(CommandFilter(p.filter_omega, p.filter_zeta) for _ in range(3))
+        self.regression_filter = RegressionFilter(p.tau_f, n_linear=13, n_held=3)
+        self.time: float | None = None  # time of the previous sample
+        self.beta = 0.0  # sideslip at the previous sample
+        self.signals: np.ndarray | None = None  # regression signals at the previous sample
+        self.applied = (0.0, 0.0, 0.0)  # thrust held since the previous sample
+        self.outputs = dict.fromkeys(OUTPUTS, 0.0)
+        self.outputs |= dict(zip(ESTIMATE_OUTPUTS, self.rls.theta.tolist()))
+        self.outputs["stage"] = 1.0
+
+    # ------------------------------------------------------------------ objectives
+    def objectives(self, state, ref, betadot: float) -> Objectives:
+        """Errors (5)-(9) and virtual controls (13)-(15), (19)-(20), blended."""
+        p = self.p
+        x, y, z, psi, u, v, r, _ = state
+        x_d, y_d, z_d, dx_d, dy_d, dz_d, ddx_d, ddy_d = ref[:8]
+        c, s = math.cos(psi), math.sin(psi)
+        x_ew, y_ew = x - x_d, y - y_d
+        x_eb, y_eb = x_ew * c + y_ew * s, -x_ew * s + y_ew * c  # body-frame errors
+        distance2 = x_ew * x_ew + y_ew * y_ew
+        distance = math.sqrt(distance2)
+        beta = sideslip(u, v, p.speed_scale)
+        course = psi + beta  # psi + atan2(v, u) of (6), (9)
+        xdot_ew = u * c - v * s - dx_d  # eq (1)
+        ydot_ew = u * s + v * c - dy_d
+
+        # approaching stage: (5), (6), (13), (14); LOS angle lambda = atan2(-y_ew, -x_ew)
+        rho_a = -distance
+        los = math.atan2(-y_ew, -x_ew) if distance > 0.0 else course
+        los_rate = (x_ew * ydot_ew - y_ew * xdot_ew) / max(distance2, p.los_distance_min**2)
+        alpha_u_a = safe_inverse(x_eb, p.x_eb_scale) * (
+            -v * y_eb + x_ew * dx_d + y_ew * dy_d - p.k_rho * distance2)
+
+        # tracking stage: (8), (9), (19), (20), plus the cross-track term of ERRATA.md
+        path = math.atan2(dy_d, dx_d)
+        path_rate = (ddy_d * dx_d - ddx_d * dy_d) / max(dx_d * dx_d + dy_d * dy_d,
+                                                         p.speed_scale**2)
+        course_t, course_t_rate = path, path_rate
+        if p.cross_track:  # chi_T = chi_path - atan(e_c / Delta)
+            cp, sp = math.cos(path), math.sin(path)
+            e_c = -sp * x_ew + cp * y_ew
+            e_c_rate = -path_rate * (cp * x_ew + sp * y_ew) - sp * xdot_ew + cp * ydot_ew
+            ratio = e_c / p.lookahead
+            course_t = path - math.atan(ratio)
+            course_t_rate = path_rate - e_c_rate / p.lookahead / (1.0 + ratio * ratio)
+        alpha_u_t = -r * y_eb + dx_d * c + dy_d * s - p.k_rho * x_eb
+
+        # soft switch: blend the objectives (angles as unit vectors)
+        sigma = soft_switch(distance, p.switch_distance)
+        course_d = blend_angles(sigma, los, course_t)
+        course_d_rate = sigma * los_rate + (1.0 - sigma) * course_t_rate
+        gamma_e = wrap(course - course_d)
+        z_e = z - z_d  # (7)
+        return Objectives(
+            stage=sigma,
+            rho_e=sigma * rho_a + (1.0 - sigma) * x_eb,
+            gamma_e=gamma_e,
+            z_e=z_e,
+            x_eb=x_eb,
+            alpha_u=clamp(sigma * alpha_u_a + (1.0 - sigma) * alpha_u_t, p.alpha_u_min,
+                          p.alpha_u_max),
+            alpha_r=clamp(-betadot + course_d_rate - p.k_gamma * gamma_e, -p.alpha_r_max,
+                          p.alpha_r_max),
+            alpha_w=clamp(dz_d - p.k_z * z_e, -p.alpha_w_max, p.alpha_w_max),  # (15)
+            beta=beta,
+        )
+
+    # ------------------------------------------------------------------ adaptation
+    def _signals(self, state, damping) -> np.ndarray:
+        """The continuous signals that the regression (24)-(27) filters."""
+        _, _, _, psi, u, v, r, w = state
+        d_u, d_v, d_r, d_w = damping
+        return np.array((u, v, r, w, v * r, u * r, u * v, math.cos(psi), math.sin(psi),
+                         d_u * u, d_v * v, d_r * r, d_w * w))
+
+    def _adapt(self, signals: np.ndarray, dt: float) -> None:
+        held = np.array(self.applied)
+        if self.signals is None:
+            self.regression_filter.initialize(signals, held)
+            return
+        f = self.regression_filter
+        f.update(self.signals, signals, held, dt)
+        if self.p.adaptation:
+            phi, v_f = regression(f.linear, signals, f.held, self.p.tau_f)
+            self.rls.update(phi, v_f, dt)
+
+    # ------------------------------------------------------------------ control law
+    def _robust_slope(self, bound: float, eps: float, cap: float, mass_min: float,
+                      h: float) -> float:
+        """Slope of tau_is2 = -slope e_i, (43): h_i^2 / (4 eps_i), limited by the sampling
+        limit cap * m_min / h (beyond about m / h the sampled loop is unstable)."""
+        if not self.p.robust:
+            return 0.0
+        return min(bound * bound / (4.0 * eps), cap * mass_min / h)
+
+    def step(self, t: float, h: float, state, ref) -> dict[str, float]:
+        """Process the sample at time t; return the outputs, thrust held over [t, t + h]."""
+        p = self.p
+        dt = t - self.time if self.time is not None else 0.0
+        _, _, _, psi, u, v, r, w = state
+        damping = p.damping(u, v, r, w)
+        signals = self._signals(state, damping)
+        self._adapt(signals, dt)
+
+        first = self.time is None
+        beta_now = sideslip(u, v, p.speed_scale)
+        betadot = 0.0 if first or dt <= 0.0 else wrap(beta_now - self.beta) / dt
+        obj = self.objectives(state, ref, betadot)
+        alphas = (obj.alpha_u, obj.alpha_r, obj.alpha_w)
+        rates = [f.update(a, dt)[1] for f, a in zip(self.filters, alphas)]
+        ad_u, ad_r, ad_w = rates
+        e_u, e_r, e_w = u - obj.alpha_u, r - obj.alpha_r, w - obj.alpha_w  # (10)-(12)
+
+        th = self.rls.theta
+        m_u, m_v, m_r, m_w, W, s_u, s_v, s_r, s_w = th.tolist()
+        span = self.span
+        lo = self.rls.low
+        c, s = math.cos(psi), math.sin(psi)
+        d_u, _, d_r, d_w = damping
+        # Psi_i^T theta_hat, (36)-(38)
+        psi_u = -ad_u * m_u + v * r * m_v + c * s_u + s * s_v
+        psi_r = u * v * (m_u - m_v) - ad_r * m_r + s_r
+        psi_w = -ad_w * m_w + W + s_w
+        # bounds h_i >= |Psi_i^T theta_tilde| + |Delta_i|, (43), element-wise
+        h_u = abs(ad_u) * span[0] + abs(v * r) * span[1] + abs(c) * span[5] \
+            + abs(s) * span[6] + p.delta_bound_u
+        h_r = abs(u * v) * (span[0] + span[1]) + abs(ad_r) * span[2] + span[7] \
+            + p.delta_bound_r
+        h_w = abs(ad_w) * span[3] + span[4] + span[8] + p.delta_bound_w
+        k_u2 = self._robust_slope(h_u, p.eps_u, p.slope_cap_u, lo[0], h)
+        k_r2 = self._robust_slope(h_r, p.eps_r, p.slope_cap_r, lo[2], h)
+        k_w2 = self._robust_slope(h_w, p.eps_w, p.slope_cap_w, lo[3], h)
+        # (39)-(46): model compensation + linear + robust + backstepping position feedback
+        tau_u = -psi_u + d_u * u - (p.k_us1 + k_u2) * e_u - p.k_ub * obj.x_eb
+        tau_r = -psi_r + d_r * r - (p.k_rs1 + k_r2) * e_r - p.k_rb * obj.gamma_e
+        tau_w = -psi_w + d_w * w - (p.k_ws1 + k_w2) * e_w - p.k_wb * obj.z_e
+        tau = (clamp(tau_u, -p.tau_u_max, p.tau_u_max), clamp(tau_r, -p.tau_r_max, p.tau_r_max),
+               clamp(tau_w, -p.tau_w_max, p.tau_w_max))
+
+        self.time, self.beta, self.signals, self.applied = t, beta_now, signals, tau
+        out = self.outputs
+        out["tau_u"], out["tau_r"], out["tau_w"] = tau
+        out.update(zip(ESTIMATE_OUTPUTS, th.tolist()))
+        out["stage"], out["rho_e"], out["gamma_e"], out["z_e"] = (
+            obj.stage, obj.rho_e, obj.gamma_e, obj.z_e)
+        out["e_u"], out["e_r"], out["e_w"] = e_u, e_r, e_w
+        return out

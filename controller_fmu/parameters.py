@@ -1,0 +1,224 @@
+"""Parameters of the ARC controller, their defaults (tuned for the paper scenario with the
+default vehicle) and their checks.
+
+theta = [m_u, m_v, m_r, m_w, W, sigma_u, sigma_v, sigma_r, sigma_w], eq (26). Each entry
+has an initial estimate ``<name>_hat0``, bounds ``<name>_min``/``<name>_max`` for the
+projection (32), and an initial covariance ``Gamma0_<name>`` (diagonal).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, fields
+
+from fmu_common.validate import ParameterError, finite, nonnegative, positive
+
+THETA_NAMES = ("m_u", "m_v", "m_r", "m_w", "W", "sigma_u", "sigma_v", "sigma_r", "sigma_w")
+
+# Default vehicle (plant_fmu.core.VehicleParameters): nominal masses for the bounds.
+_NOMINAL_MASS = {"m_u": 215.0, "m_v": 265.0, "m_r": 80.0, "m_w": 265.0}
+_BOUNDS = {"W": 10.0, "sigma_u": 20.0, "sigma_v": 20.0, "sigma_r": 5.0, "sigma_w": 10.0}
+_GAMMA0 = {"m_u": 50.0, "m_v": 50.0, "m_r": 0.5, "m_w": 50.0, "W": 50.0, "sigma_u": 50.0,
+           "sigma_v": 50.0, "sigma_r": 5.0, "sigma_w": 50.0}
+
+BOOLEAN_NAMES = ("adaptation", "robust", "cross_track")
+# Parameters that may have any sign, or be zero; every other number must be > 0.
+_SIGNED = {f"{name}{suffix}" for name in _BOUNDS for suffix in ("_hat0", "_min", "_max")}
+_ZERO_ALLOWED = {"mu", "kappa", "alpha_u_min", "delta_bound_u", "delta_bound_r",
+                 "delta_bound_w", "k_u", "k_uu", "k_v", "k_vv", "k_r", "k_rr", "k_w", "k_ww",
+                 "x_eb_scale", "speed_scale", "los_distance_min"}
+
+
+def theta_defaults() -> dict[str, float]:
+    """Initial estimates (masses at 70 %, W and sigma at 0), bounds (masses 0.5-1.5x
+    nominal) and Gamma0 for the default vehicle."""
+    values: dict[str, float] = {}
+    for name in THETA_NAMES:
+        if name in _NOMINAL_MASS:
+            nominal = _NOMINAL_MASS[name]
+            values |= {f"{name}_hat0": 0.7 * nominal, f"{name}_min": 0.5 * nominal,
+                       f"{name}_max": 1.5 * nominal}
+        else:
+            values |= {f"{name}_hat0": 0.0, f"{name}_min": -_BOUNDS[name],
+                       f"{name}_max": _BOUNDS[name]}
+        values[f"Gamma0_{name}"] = _GAMMA0[name]
+    return values
+
+
+def _theta_fields(cls):
+    """Add the 4 x 9 theta parameters to ``cls`` as dataclass fields with defaults."""
+    for name, value in theta_defaults().items():
+        cls.__annotations__[name] = float
+        setattr(cls, name, value)
+    return cls
+
+
+@dataclass(frozen=True)
+@_theta_fields
+class ARCParameters:
+    """Every gain and setting of the controller. Units: SI, angles in rad."""
+
+    # -- position-loop gains, eqs (13)-(20) --
+    k_rho: float = 1.5  # 1/s
+    k_gamma: float = 2.0  # 1/s
+    k_z: float = 5.0  # 1/s
+    # -- speed loops (39)-(46): linear feedback k_is1, backstepping k_ib --
+    k_us1: float = 632.0  # N s/m
+    k_rs1: float = 571.0  # N m s/rad
+    k_ws1: float = 508.0  # N s/m
+    k_ub: float = 1265.0  # N/m
+    k_rb: float = 286.0  # N m/rad
+    k_wb: float = 20340.0  # N/m
+    # -- robust term (42)-(43) --
+    eps_u: float = 12.6  # W (N m/s)
+    eps_r: float = 1429.0
+    eps_w: float = 1.02
+    delta_bound_u: float = 10.0  # N, bound on |Delta_u| in h_u
+    delta_bound_r: float = 0.5  # N m
+    delta_bound_w: float = 5.0  # N
+    slope_cap_u: float = 0.5  # robust slope <= cap * m_min / h (sampling limit)
+    slope_cap_r: float = 0.5
+    slope_cap_w: float = 1.0
+    # -- objectives and their regularisations --
+    switch_distance: float = 2.0  # m, d0 in sigma = tanh((d / d0)^2)
+    lookahead: float = 1.0  # m, Delta of the cross-track term
+    speed_scale: float = 0.05  # m/s, sideslip regularisation at rest
+    x_eb_scale: float = 0.5  # m, 1/x_eb -> x_eb / (x_eb^2 + x_eb_scale^2) in (13)
+    los_distance_min: float = 0.05  # m, floor of the distance in the LOS rate (14)
+    alpha_u_min: float = 0.0  # m/s: never track backwards
+    alpha_u_max: float = 1.5  # m/s
+    alpha_r_max: float = 1.5  # rad/s
+    alpha_w_max: float = 1.0  # m/s
+    # -- command filter for alphadot --
+    filter_omega: float = 60.0  # rad/s
+    filter_zeta: float = 1.0
+    # -- adaptation (24)-(32) --
+    tau_f: float = 0.2  # s, H_f(s) = 1 / (tau_f s + 1)
+    mu: float = 0.0  # forgetting factor
+    kappa: float = 0.1  # normalisation
+    lambda_M: float = 1000.0  # covariance frozen above this eigenvalue
+    # -- known damping (same names as the plant) --
+    k_u: float = 70.0
+    k_uu: float = 100.0
+    k_v: float = 100.0
+    k_vv: float = 200.0
+    k_r: float = 100.0
+    k_rr: float = 100.0
+    k_w: float = 100.0
+    k_ww: float = 200.0
+    # -- actuator limits --
+    tau_u_max: float = 500.0  # N
+    tau_r_max: float = 200.0  # N m
+    tau_w_max: float = 500.0  # N
+    # -- switches --
+    adaptation: bool = True
+    robust: bool = True
+    cross_track: bool = True
+
+    def __post_init__(self) -> None:
+        values = asdict(self)
+        for name in BOOLEAN_NAMES:
+            if not isinstance(values[name], bool):
+                raise ParameterError(f"parameter {name} = {values[name]!r} is not a Boolean")
+        for f in fields(self):
+            if f.name in BOOLEAN_NAMES:
+                continue
+            if f.name in _SIGNED:
+                finite(f.name, values[f.name])
+            elif f.name in _ZERO_ALLOWED:
+                nonnegative(f.name, values[f.name])
+            else:
+                positive(f.name, values[f.name])
+        if self.alpha_u_min >= self.alpha_u_max:
+            raise ParameterError(f"parameter alpha_u_min = {self.alpha_u_min} must be below "
+                                 f"alpha_u_max = {self.alpha_u_max}")
+        for name in THETA_NAMES:
+            low, high = values[f"{name}_min"], values[f"{name}_max"]
+            start = values[f"{name}_hat0"]
+            if low > high:
+                raise ParameterError(f"parameter {name}_min = {low} is above "
+                                     f"{name}_max = {high}")
+            if not low <= start <= high:
+                raise ParameterError(f"parameter {name}_hat0 = {start} is outside "
+                                     f"[{name}_min, {name}_max] = [{low}, {high}]")
+        if max(values[f"Gamma0_{n}"] for n in THETA_NAMES) > self.lambda_M:
+            raise ParameterError("parameter lambda_M = "
+                                 f"{self.lambda_M} is below the largest Gamma0 entry")
+
+    def vector(self, suffix: str) -> tuple[float, ...]:
+        """theta-ordered tuple of ``<name><suffix>`` (suffix "_hat0", "_min", "_max") or of
+        ``Gamma0_<name>`` (suffix "Gamma0")."""
+        if suffix == "Gamma0":
+            return tuple(getattr(self, f"Gamma0_{n}") for n in THETA_NAMES)
+        return tuple(getattr(self, f"{n}{suffix}") for n in THETA_NAMES)
+
+    def damping(self, u: float, v: float, r: float, w: float) -> tuple[float, ...]:
+        """The known damping d_i = k_i + k_|i|i |i| of eq (3)."""
+        return (self.k_u + self.k_uu * abs(u), self.k_v + self.k_vv * abs(v),
+                self.k_r + self.k_rr * abs(r), self.k_w + self.k_ww * abs(w))
+
+
+DESCRIPTIONS = {
+    "k_rho": "position-loop gain of rho_e, eqs (13), (19) [1/s]",
+    "k_gamma": "course-loop gain of gamma_e, eqs (14), (20) [1/s]",
+    "k_z": "depth-loop gain of z_e, eq (15) [1/s]",
+    "k_us1": "surge linear feedback k_us1, eq (41) [N s/m]",
+    "k_rs1": "yaw linear feedback k_rs1, eq (41) [N m s/rad]",
+    "k_ws1": "heave linear feedback k_ws1, eq (41) [N s/m]",
+    "k_ub": "surge backstepping gain on x_eb, eq (44) [N/m]",
+    "k_rb": "yaw backstepping gain on gamma_e, eq (45) [N m/rad]",
+    "k_wb": "heave backstepping gain on z_e, eq (46) [N/m]",
+    "eps_u": "robust-term accuracy eps_u, eqs (42)-(43) [W]",
+    "eps_r": "robust-term accuracy eps_r, eqs (42)-(43) [W]",
+    "eps_w": "robust-term accuracy eps_w, eqs (42)-(43) [W]",
+    "delta_bound_u": "bound on |Delta_u| in h_u, eq (43) [N]",
+    "delta_bound_r": "bound on |Delta_r| in h_r, eq (43) [N m]",
+    "delta_bound_w": "bound on |Delta_w| in h_w, eq (43) [N]",
+    "slope_cap_u": "robust slope limit, fraction of m_u_min / h (sampling limit) [1]",
+    "slope_cap_r": "robust slope limit, fraction of m_r_min / h (sampling limit) [1]",
+    "slope_cap_w": "robust slope limit, fraction of m_w_min / h (sampling limit) [1]",
+    "switch_distance": "distance scale d0 of the soft switch tanh((d/d0)^2) [m]",
+    "lookahead": "look-ahead distance of the cross-track term atan(e_c / Delta) [m]",
+    "speed_scale": "speed scale of the sideslip and path-rate regularisation [m/s]",
+    "x_eb_scale": "regularisation of 1/x_eb in eq (13) [m]",
+    "los_distance_min": "distance floor of the line-of-sight rate, eq (14) [m]",
+    "alpha_u_min": "lower bound of the surge virtual control [m/s]",
+    "alpha_u_max": "upper bound of the surge virtual control [m/s]",
+    "alpha_r_max": "bound of the yaw-rate virtual control [rad/s]",
+    "alpha_w_max": "bound of the heave virtual control [m/s]",
+    "filter_omega": "natural frequency of the command filters giving alphadot [rad/s]",
+    "filter_zeta": "damping ratio of the command filters [1]",
+    "tau_f": "time constant of H_f(s) = 1/(tau_f s + 1), eq (24) [s]",
+    "mu": "RLS forgetting factor, eq (30) [1/s]",
+    "kappa": "RLS normalisation, eqs (29)-(30) [1]",
+    "lambda_M": "covariance frozen when lambda_max(Gamma) exceeds this, eq (30) [1]",
+    "k_u": "known linear surge damping [N s/m]",
+    "k_uu": "known quadratic surge damping [N s2/m2]",
+    "k_v": "known linear sway damping [N s/m]",
+    "k_vv": "known quadratic sway damping [N s2/m2]",
+    "k_r": "known linear yaw damping [N m s/rad]",
+    "k_rr": "known quadratic yaw damping [N m s2/rad2]",
+    "k_w": "known linear heave damping [N s/m]",
+    "k_ww": "known quadratic heave damping [N s2/m2]",
+    "tau_u_max": "surge thrust limit [N]",
+    "tau_r_max": "yaw moment limit [N m]",
+    "tau_w_max": "heave thrust limit [N]",
+    "adaptation": "run the RLS adaptation (false freezes theta_hat)",
+    "robust": "use the robust term tau_is2",
+    "cross_track": "add the line-of-sight cross-track term (false: the paper as printed)",
+}
+THETA_UNITS = {"m_u": "kg", "m_v": "kg", "m_r": "kg m2", "m_w": "kg", "W": "N",
+               "sigma_u": "N", "sigma_v": "N", "sigma_r": "N m", "sigma_w": "N"}
+
+
+def description(name: str) -> str:
+    """Description (with unit) of parameter ``name``."""
+    if name in DESCRIPTIONS:
+        return DESCRIPTIONS[name]
+    if name.startswith("Gamma0_"):
+        return f"initial RLS covariance entry for {name[7:]} [1]"
+    for suffix, text in (("_hat0", "initial estimate of"), ("_min", "lower bound of"),
+                         ("_max", "upper bound of")):
+        if name.endswith(suffix):
+            theta = name[: -len(suffix)]
+            return f"{text} {theta} [{THETA_UNITS[theta]}]"
+    raise KeyError(name)

@@ -1,0 +1,72 @@
+"""The paper scenario in-process (three pure cores, no FMI): the issue's targets."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from auv_fmi.closed_loop import Scenario, simulate
+from auv_fmi.metrics import tracking_metrics
+from controller_fmu import THETA_NAMES, ARCParameters
+from plant_fmu.core import Disturbance
+from reference_fmu.core import Helix
+
+TARGET_MAX, TARGET_RMS, TARGET_DEPTH = 0.01, 0.005, 0.001
+
+
+@pytest.fixture(scope="module")
+def paper_run():
+    results = simulate(Scenario())
+    return results, tracking_metrics(results)
+
+
+def test_paper_scenario_tracking_targets(paper_run, record_property):
+    _, m = paper_run
+    for key in ("horizontal_max", "horizontal_rms", "depth_max", "settle_time"):
+        record_property(key, m[key])
+    assert m["horizontal_max"] <= TARGET_MAX
+    assert m["horizontal_rms"] <= TARGET_RMS
+    assert m["depth_max"] <= TARGET_DEPTH
+    assert m["settle_time"] < 60.0
+
+
+def test_paper_scenario_estimates(paper_run):
+    results, m = paper_run
+    disturbance, W = Disturbance(), -5.0
+    for name, truth in (("sigma_u", disturbance.sigma_u), ("sigma_v", disturbance.sigma_v)):
+        assert abs(m[f"mean_{name}_hat"] - truth) <= 0.05 * abs(truth) + 0.1
+    assert abs(m["mean_W_plus_sigma_w_hat"] - (W + disturbance.sigma_w)) <= 0.1
+    p = ARCParameters()
+    for name in THETA_NAMES:
+        estimate = results[f"controller.{name}_hat"]
+        assert estimate.min() >= getattr(p, f"{name}_min")
+        assert estimate.max() <= getattr(p, f"{name}_max")
+
+
+def test_actuator_limits_hold(paper_run):
+    results, _ = paper_run
+    p = ARCParameters()
+    for axis in ("u", "r", "w"):
+        assert np.abs(results[f"controller.tau_{axis}"]).max() <= getattr(p, f"tau_{axis}_max")
+
+
+def test_adaptation_reduces_the_error_by_at_least_a_third(paper_run):
+    _, adaptive = paper_run
+    frozen = tracking_metrics(simulate(Scenario(controller=ARCParameters(adaptation=False))))
+    assert frozen["horizontal_max"] >= 1.3 * adaptive["horizontal_max"]
+    assert frozen["mean_sigma_u_hat"] == 0.0  # theta_hat really frozen at its start
+
+
+@pytest.mark.parametrize("scenario", [
+    Scenario(helix=Helix(radius=5.0, omega=0.14, x_center=-3.0, y_center=4.0, z_rate=-0.05),
+             disturbance=Disturbance(sigma_u=6.0, sigma_v=-13.0, sigma_w=3.0)),
+    Scenario(helix=Helix(radius=20.0, omega=0.0175, x_center=10.0, y_center=-8.0, z_rate=0.2),
+             disturbance=Disturbance(sigma_u=-12.0, sigma_v=9.0, sigma_w=-8.0)),
+], ids=["R5m-0.7mps-14N", "R20m-0.35mps-15N"])
+def test_other_helices_and_disturbances_stay_within_twice_the_targets(scenario):
+    m = tracking_metrics(simulate(scenario))
+    assert m["horizontal_max"] <= 2 * TARGET_MAX
+    assert m["horizontal_rms"] <= 2 * TARGET_RMS
+    assert m["depth_max"] <= 2 * TARGET_DEPTH
+    truth = scenario.disturbance
+    assert abs(m["mean_W_plus_sigma_w_hat"] - (-5.0 + truth.sigma_w)) <= 0.2
