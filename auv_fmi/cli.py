@@ -1,34 +1,17 @@
-"""Command line: ``auv-fmi build | run | ablation | plant-demo``."""
+"""Command line: ``auv-fmi build | run | report | plot | ablation | plant-demo``."""
 
 from __future__ import annotations
 
 import argparse
+import json
 import logging
+import math
 import sys
+import time
 from pathlib import Path
 
-
-def _build(args: argparse.Namespace) -> int:
-    from auv_fmi.build import BuildError, build_all
-
-    try:
-        for fmu in build_all(Path(args.out), status_bridge=args.status_bridge):
-            print(f"built {fmu}")
-    except BuildError as error:
-        print(f"auv-fmi build: {error}", file=sys.stderr)
-        return 1
-    return 0
-
-
-def _plant_demo(args: argparse.Namespace) -> int:
-    from auv_fmi import plant_demo
-
-    fmu = Path(args.fmu)
-    if not fmu.is_file():
-        print(f"auv-fmi plant-demo: {fmu} does not exist (run 'auv-fmi build' first)",
-              file=sys.stderr)
-        return 2
-    return plant_demo.main(fmu, args.stop_time)
+AUV_COLUMNS = ("plant.x", "plant.y", "plant.z", "reference.x_d", "reference.y_d",
+               "reference.z_d", "controller.tau_u", "controller.W_hat")
 
 
 def parse_assignment(text: str) -> tuple[str, float | bool]:
@@ -39,38 +22,172 @@ def parse_assignment(text: str) -> tuple[str, float | bool]:
     if raw.strip().lower() in ("true", "false"):
         return key.strip(), raw.strip().lower() == "true"
     try:
-        return key.strip(), float(raw)
+        number = float(raw)
     except ValueError:
         raise argparse.ArgumentTypeError(f"{key}: value {raw!r} is not a number") from None
+    return key.strip(), int(number) if raw.strip().lstrip("+-").isdigit() else number
 
 
-def _run(args: argparse.Namespace) -> int:
-    if not args.in_process:
-        print("auv-fmi run: co-simulation of a system file is not available yet; "
-              "use --in-process", file=sys.stderr)
-        return 2
+def _fail(command: str, error: Exception, code: int = 1) -> int:
+    print(f"auv-fmi {command}: {error.args[0] if error.args else error}", file=sys.stderr)
+    return code
+
+
+# ---------------------------------------------------------------------------- build
+def _build(args: argparse.Namespace) -> int:
+    from auv_fmi.build import BuildError, build_all
+
+    try:
+        for fmu in build_all(Path(args.out), status_bridge=args.status_bridge):
+            print(f"built {fmu}")
+    except BuildError as error:
+        return _fail("build", error)
+    return 0
+
+
+# ---------------------------------------------------------------------------- run
+def _run_in_process(args: argparse.Namespace, out: Path) -> int:
     from auv_fmi.closed_loop import Scenario, simulate, with_parameters
-    from auv_fmi.metrics import tracking_metrics
-    from auv_fmi.report import summary, write_metrics
     from auv_fmi.vehicles import VEHICLES, controller_for
     from master.results import write_csv
 
     vehicle = VEHICLES[args.vehicle]
     scenario = Scenario(vehicle=vehicle, controller=controller_for(vehicle),
-                        stop_time=args.stop_time, step=args.step)
+                        stop_time=args.stop_time or 300.0, step=args.step or 0.01)
     try:
         scenario = with_parameters(scenario, dict(args.param))
         results = simulate(scenario)
     except (KeyError, ValueError) as error:
-        print(f"auv-fmi run: {error.args[0] if error.args else error}", file=sys.stderr)
-        return 2
-    out = Path(args.out)
+        return _fail("run", error, 2)
     write_csv(out / "results.csv", results)
+    truth = {f"plant.{k}": v for k, v in (vars(scenario.vehicle) | vars(
+        scenario.disturbance)).items()}
+    _write_run_info(out, {"system": "in-process", "algorithm": "in-process",
+                          "stop_time": scenario.stop_time, "step": scenario.step,
+                          "parameters": truth})
+    print(f"in-process closed loop: {scenario.stop_time:g} s at {scenario.step:g} s, "
+          f"wrote {out / 'results.csv'}")
+    return _report(out)
+
+
+def _write_run_info(out: Path, info: dict) -> None:
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "run.json").write_text(json.dumps(info, indent=2, default=str) + "\n")
+
+
+def _run(args: argparse.Namespace) -> int:
+    from auv_fmi.progress import ProgressBar
+    from master import simulate
+    from master.errors import MasterError
+
+    out = Path(args.out)
+    if args.in_process:
+        return _run_in_process(args, out)
+    if args.system is None:
+        return _fail("run", ValueError("give a system file (.ssd or .ssp) or --in-process"), 2)
+    order = args.order.replace(",", " ").split() if args.order else None
+    bar = None
+    began = time.monotonic()
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+
+        def progress(t: float) -> None:
+            nonlocal bar
+            if bar is None:
+                bar = ProgressBar(results_start, results_stop)
+            bar(t)
+
+        from master.simulation import make_settings
+        from master.ssp import read_system
+
+        results_start, results_stop = 0.0, 1.0
+        if sys.stderr.isatty():  # horizon for the progress bar
+            import tempfile
+
+            with tempfile.TemporaryDirectory() as folder:
+                system = read_system(Path(args.system), Path(folder))
+                settings = make_settings(system, None, args.stop_time, args.step,
+                                         args.algorithm, args.output_interval)
+                results_start, results_stop = settings.start_time, settings.stop_time
+        results = simulate(args.system, stop_time=args.stop_time, step=args.step,
+                           algorithm=args.algorithm, parameters=dict(args.param),
+                           parameter_files=args.parameters, order=order,
+                           record=args.record.split(",") if args.record else None,
+                           output_interval=args.output_interval,
+                           results_file=out / "results.csv", keep=False,
+                           progress=progress if sys.stderr.isatty() else None)
+    except MasterError as error:
+        if bar is not None:
+            bar.close()
+        return _fail("run", error)
+    if bar is not None:
+        bar.close()
+    info = results.info
+    _write_run_info(out, info)
+    wall = time.monotonic() - began
+    how = info["algorithm"]
+    if how == "gauss-seidel":
+        how += f", order {' -> '.join(info['order'])}"
+    print(f"{info['system']}: {how}, "
+          f"{info['stop_time'] - info['start_time']:g} s at {info['step']:g} s in "
+          f"{wall:.1f} s wall; wrote {out / 'results.csv'}")
+    if all(name in ["time", *results.names] for name in AUV_COLUMNS):
+        return _report(out)
+    return 0
+
+
+# ---------------------------------------------------------------------------- report, plot
+def _load(out: Path):
+    from master.results import read_csv
+
+    csv = out / "results.csv"
+    if not csv.is_file():
+        raise FileNotFoundError(f"{csv} does not exist (run 'auv-fmi run ... --out {out}')")
+    results = read_csv(csv)
+    missing = [n for n in AUV_COLUMNS if n not in results]
+    if missing:
+        raise KeyError(f"{csv} is not an AUV run: no column {missing[0]}")
+    info_file = out / "run.json"
+    info = json.loads(info_file.read_text()) if info_file.is_file() else {}
+    parameters = info.get("parameters", {})
+    truth = {name: parameters[f"plant.{name}"] for name in (
+        "W", "sigma_u", "sigma_v", "sigma_r", "sigma_w") if f"plant.{name}" in parameters}
+    return results, truth
+
+
+def _report(out: Path) -> int:
+    from auv_fmi.metrics import tracking_metrics
+    from auv_fmi.report import summary, write_metrics
+
+    try:
+        results, truth = _load(out)
+    except (FileNotFoundError, KeyError) as error:
+        return _fail("report", error, 2)
     metrics = tracking_metrics(results)
+    metrics |= {f"true_{name}": value for name, value in truth.items()}
+    if "W" in truth and "sigma_w" in truth:
+        metrics["true_W_plus_sigma_w"] = truth["W"] + truth["sigma_w"]
     write_metrics(out / "metrics.json", metrics)
-    print(f"in-process closed loop, {args.stop_time:g} s at {args.step:g} s: "
-          f"wrote {out / 'results.csv'} and {out / 'metrics.json'}")
     print(summary(metrics))
+    if "true_W_plus_sigma_w" in metrics:
+        print(f"true values: sigma_u {truth['sigma_u']:g} N, sigma_v {truth['sigma_v']:g} N, "
+              f"W + sigma_w {metrics['true_W_plus_sigma_w']:g} N")
+    if math.isnan(metrics["horizontal_max"]):
+        print("(the run ends before 60 s: no errors over [60, T] s)")
+    print(f"wrote {out / 'metrics.json'}")
+    return 0
+
+
+def _plot(args: argparse.Namespace) -> int:
+    from auv_fmi.plots import plot_all
+
+    out = Path(args.dir)
+    try:
+        results, truth = _load(out)
+    except (FileNotFoundError, KeyError) as error:
+        return _fail("plot", error, 2)
+    for path in plot_all(results, truth, out):
+        print(f"wrote {path}")
     return 0
 
 
@@ -84,10 +201,23 @@ def _ablation(args: argparse.Namespace) -> int:
     return 0
 
 
+def _plant_demo(args: argparse.Namespace) -> int:
+    from auv_fmi import plant_demo
+
+    fmu = Path(args.fmu)
+    if not fmu.is_file():
+        return _fail("plant-demo", FileNotFoundError(f"{fmu} does not exist (run "
+                                                      "'auv-fmi build' first)"), 2)
+    return plant_demo.main(fmu, args.stop_time)
+
+
+# ---------------------------------------------------------------------------- parser
 def parser() -> argparse.ArgumentParser:
     """The argument parser of ``auv-fmi``."""
     main = argparse.ArgumentParser(prog="auv-fmi", description=__doc__)
-    main.add_argument("-v", "--verbose", action="count", default=0, help="more log output")
+    main.add_argument("-v", "--verbose", action="count", default=0,
+                      help="more log output (FMU messages at info level with -v)")
+    main.add_argument("-q", "--quiet", action="count", default=0, help="less log output")
     commands = main.add_subparsers(dest="command", required=True)
 
     build = commands.add_parser("build", help="build every FMU of the project")
@@ -96,17 +226,33 @@ def parser() -> argparse.ArgumentParser:
                        help="keep pythonfmu's binary alone (errors then show as fmi2Discard)")
     build.set_defaults(run=_build)
 
-    run = commands.add_parser("run", help="run the paper scenario")
-    run.add_argument("--in-process", action="store_true",
-                     help="call the three pure cores directly, no FMI (the ground truth)")
-    run.add_argument("--stop-time", type=float, default=300.0)
-    run.add_argument("--step", type=float, default=0.01, help="communication step [s]")
-    run.add_argument("--vehicle", choices=("do_jiang", "bluerov2"), default="do_jiang",
-                     help="plant parameter set (and matching controller damping and bounds)")
+    run = commands.add_parser("run", help="co-simulate an SSP system (or the in-process loop)")
+    run.add_argument("system", nargs="?", help="system file, .ssd or .ssp")
+    run.add_argument("--stop-time", type=float, help="default: the system's")
+    run.add_argument("--step", type=float, help="communication step [s]; default: the system's")
+    run.add_argument("--algorithm", choices=("gauss-seidel", "jacobi"), default="gauss-seidel")
+    run.add_argument("--order", help="Gauss-Seidel order, e.g. controller,plant,reference")
     run.add_argument("--param", action="append", type=parse_assignment, default=[],
                      metavar="COMPONENT.NAME=VALUE", help="override a parameter (repeatable)")
-    run.add_argument("--out", default="results/in_process", help="output folder")
+    run.add_argument("--parameters", action="append", default=[], metavar="FILE.ssv",
+                     help="parameter values (names component.variable), repeatable")
+    run.add_argument("--record", help="comma-separated component.variable to record "
+                                      "(default: every output)")
+    run.add_argument("--output-interval", type=float, help="multiple of the step")
+    run.add_argument("--out", default="results/run", help="output folder")
+    run.add_argument("--in-process", action="store_true",
+                     help="the paper scenario with the three pure cores, no FMI")
+    run.add_argument("--vehicle", choices=("do_jiang", "bluerov2"), default="do_jiang",
+                     help="with --in-process: plant parameter set (and controller damping)")
     run.set_defaults(run=_run)
+
+    report = commands.add_parser("report", help="tracking metrics of a run -> metrics.json")
+    report.add_argument("dir")
+    report.set_defaults(run=lambda a: _report(Path(a.dir)))
+
+    plot = commands.add_parser("plot", help="the paper's figures of a run, as PNG")
+    plot.add_argument("dir")
+    plot.set_defaults(run=_plot)
 
     ablation = commands.add_parser("ablation", help="the controller's ablation table")
     ablation.add_argument("--workers", type=int, default=2)
@@ -122,8 +268,8 @@ def parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
-    logging.basicConfig(level=logging.WARNING - 10 * args.verbose,
-                        format="%(levelname)s %(name)s: %(message)s")
+    level = logging.WARNING - 10 * args.verbose + 10 * args.quiet
+    logging.basicConfig(level=level, format="%(levelname)s %(name)s: %(message)s")
     return args.run(args)
 
 

@@ -53,7 +53,7 @@ def simulate(scenario: Scenario | None = None) -> dict[str, np.ndarray]:
         out = controller.step(t, sc.step, plant.state, refs[k])
         plant.step(t, sc.step, out["tau_u"], out["tau_r"], out["tau_w"])
         states[k + 1] = plant.state
-        refs[k + 1] = sc.helix.evaluate((k + 1) * sc.step)
+        refs[k + 1] = sc.helix.evaluate(t + sc.step)  # as the FMU does: t + h
         outs[k + 1] = [out[name] for name in OUTPUTS]
     results = {"time": np.arange(n + 1) * sc.step}
     results |= {f"plant.{name}": states[:, i] for i, name in enumerate(STATE_NAMES)}

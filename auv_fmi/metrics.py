@@ -30,16 +30,17 @@ def tracking_metrics(results: dict[str, np.ndarray], start: float = 60.0,
     window = t >= start - 1e-9
     late = t >= after - 1e-9
     last = t >= (estimates_from if estimates_from is not None else t[-1] - 100.0) - 1e-9
-    m = {
-        "horizontal_max": float(e_h[window].max()),
-        "horizontal_rms": float(np.sqrt(np.mean(e_h[window] ** 2))),
-        "depth_max": float(e_z[window].max()),
+    nan = float("nan")
+    m = {  # nan where the run ends before ``start``
+        "horizontal_max": float(e_h[window].max()) if window.any() else nan,
+        "horizontal_rms": float(np.sqrt(np.mean(e_h[window] ** 2))) if window.any() else nan,
+        "depth_max": float(e_z[window].max()) if window.any() else nan,
         "settle_time": settle_time(t, e_h),
     }
     for axis in ("u", "r", "w"):
         tau = np.abs(results[f"controller.tau_{axis}"])
         m[f"peak_tau_{axis}"] = float(tau.max())
-        m[f"peak_tau_{axis}_after"] = float(tau[late].max())
+        m[f"peak_tau_{axis}_after"] = float(tau[late].max()) if late.any() else nan
     for name in ("m_u", "m_v", "m_r", "m_w", "W", "sigma_u", "sigma_v", "sigma_r", "sigma_w"):
         m[f"mean_{name}_hat"] = float(results[f"controller.{name}_hat"][last].mean())
     m["mean_W_plus_sigma_w_hat"] = m["mean_W_hat"] + m["mean_sigma_w_hat"]

@@ -1,0 +1,305 @@
+"""The co-simulation: instantiate, initialise, step with Jacobi or Gauss-Seidel, record,
+and always terminate and free. Knows nothing about the models it runs."""
+
+from __future__ import annotations
+
+import math
+import shutil
+import tempfile
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+from fmpy import extract
+
+from master.errors import ConfigurationError, SimulationError, SystemFileError
+from master.ordering import check_order, gauss_seidel_order
+from master.recorder import Recorder, Results
+from master.slaves import Slave, ValueBuffer
+from master.ssp import read_ssv, read_system
+from master.system import Endpoint, SystemDescription
+from master.validation import CheckedSystem, check_parameter, check_system
+
+ALGORITHMS = ("gauss-seidel", "jacobi")
+NUMERIC = ("Real", "Integer", "Enumeration", "Boolean")
+
+
+@dataclass(frozen=True)
+class Settings:
+    """Checked run settings."""
+
+    start_time: float
+    stop_time: float
+    step: float
+    steps: int
+    algorithm: str
+    output_every: int  # record every n-th communication point
+
+
+def make_settings(system: SystemDescription, start_time: float | None, stop_time: float | None,
+                  step: float | None, algorithm: str, output_interval: float | None
+                  ) -> Settings:
+    """Resolve and check the run settings (before anything is loaded)."""
+    start = system.start_time if start_time is None else float(start_time)
+    stop = system.stop_time if stop_time is None else float(stop_time)
+    h = system.step if step is None else float(step)
+    if stop is None:
+        raise ConfigurationError(f"{system.source} has no default stop time: give one")
+    if h is None:
+        raise ConfigurationError(f"{system.source} has no default step: give one")
+    for name, value in (("start time", start), ("stop time", stop), ("step", h)):
+        if not math.isfinite(value):
+            raise ConfigurationError(f"{name} {value} is not finite")
+    if h <= 0.0:
+        raise ConfigurationError(f"step {h} must be > 0")
+    if stop <= start:
+        raise ConfigurationError(f"stop time {stop} must be after the start time {start}")
+    steps = round((stop - start) / h)
+    if steps < 1 or abs(steps * h - (stop - start)) > 1e-9 * max(1.0, abs(stop)):
+        raise ConfigurationError(f"step {h} does not fit the horizon [{start}, {stop}] a "
+                                 "whole number of times")
+    every = 1
+    if output_interval is not None:
+        every = round(float(output_interval) / h)
+        if every < 1 or abs(every * h - float(output_interval)) > 1e-9 * max(1.0, h * every):
+            raise ConfigurationError(f"output interval {output_interval} is not a multiple "
+                                     f"of the step {h}")
+    if algorithm not in ALGORITHMS:
+        raise ConfigurationError(f"algorithm {algorithm!r} is not one of {ALGORITHMS}")
+    return Settings(start, stop, h, steps, algorithm, every)
+
+
+class Simulation:
+    """One run of a checked system in ``workdir`` (FMUs are unpacked there).
+
+    Recorded values are read after each component's step: outputs at the end of the step,
+    inputs as the component held them over the step.
+    """
+
+    def __init__(self, checked: CheckedSystem, settings: Settings, order: list[str],
+                 record: list[Endpoint], workdir: Path):
+        self.checked, self.settings, self.order = checked, settings, order
+        self.system = checked.system
+        self.slaves: dict[str, Slave] = {}
+        for name, component in self.system.components.items():
+            unzipped = extract(str(component.fmu), unzipdir=str(workdir / name))
+            self.slaves[name] = Slave(name, checked.descriptions[name], Path(unzipped))
+        self._plan(record)
+
+    # -- the data paths, computed once --------------------------------------------------
+    def _plan(self, record: list[Endpoint]) -> None:
+        """Per instance and type: one buffer of everything to read after a step
+        (connected outputs and recorded variables) and one of its connected inputs, and
+        index maps between them."""
+        reads: dict[tuple[str, str], list[str]] = {}
+        for c in self.system.connections:
+            kind = self.checked.variable(c.start).type
+            names = reads.setdefault((c.start.component, kind), [])
+            if c.start.variable not in names:
+                names.append(c.start.variable)
+        for endpoint in record:
+            kind = self.checked.variable(endpoint).type
+            names = reads.setdefault((endpoint.component, kind), [])
+            if endpoint.variable not in names:
+                names.append(endpoint.variable)
+        self.reads: dict[str, list[ValueBuffer]] = {name: [] for name in self.slaves}
+        position: dict[tuple[str, str], tuple[ValueBuffer, int]] = {}
+        for (component, kind), names in reads.items():
+            slave = self.slaves[component]
+            buffer = ValueBuffer(slave, kind, [slave.variables[n].valueReference for n in names])
+            buffer.names = names
+            self.reads[component].append(buffer)
+            for i, n in enumerate(names):
+                position[(component, n)] = (buffer, i)
+        self.record_from = [position[(e.component, e.variable)] for e in record]
+        self.record_names = [str(e) for e in record]
+        self.writes: dict[str, list[tuple[ValueBuffer, list]]] = {n: [] for n in self.slaves}
+        by_target: dict[tuple[str, str], list] = {}
+        for c in self.system.connections:
+            kind = self.checked.variable(c.end).type
+            source, index = position[(c.start.component, c.start.variable)]
+            by_target.setdefault((c.end.component, kind), []).append(
+                (c.end.variable, source, index, c.factor, c.offset))
+        for (component, kind), items in by_target.items():
+            slave = self.slaves[component]
+            buffer = ValueBuffer(slave, kind, [slave.variables[i[0]].valueReference
+                                               for i in items])
+            links = [(j, source.values, index, factor, offset, kind == "Real")
+                     for j, (_, source, index, factor, offset) in enumerate(items)]
+            self.writes[component].append((buffer, links))
+
+    # -- building blocks ----------------------------------------------------------------
+    def _read(self, name: str, time: float) -> None:
+        for buffer in self.reads[name]:
+            values = buffer.read(time)
+            if buffer.kind == "Real" and not math.isfinite(sum(values)):
+                bad = [n for n, v in zip(buffer.names, values) if not math.isfinite(v)]
+                raise SimulationError(f"component {name}: output {bad[0]} = "
+                                      f"{values[buffer.names.index(bad[0])]} at t = "
+                                      f"{time:.6g} s is not finite", name, time)
+
+    def _write(self, name: str, time: float) -> None:
+        for buffer, links in self.writes[name]:
+            target = buffer.values
+            for j, source, index, factor, offset, real in links:
+                target[j] = source[index] * factor + offset if real else source[index]
+            buffer.write(time)
+
+    def _row(self) -> list:
+        return [buffer.values[index] for buffer, index in self.record_from]
+
+    # -- the run --------------------------------------------------------------------------
+    def initialize(self, recorder: Recorder) -> None:
+        s = self.settings
+        for name, slave in self.slaves.items():
+            slave.instantiate()
+            component = self.system.components[name]
+            if component.parameters:
+                slave.set_values(component.parameters)
+            slave.call("fmi2SetupExperiment", slave.fmu.setupExperiment, None, s.start_time,
+                       s.stop_time, time=s.start_time)
+        for slave in self.slaves.values():
+            slave.call("fmi2EnterInitializationMode", slave.fmu.enterInitializationMode,
+                       time=s.start_time)
+        # initial outputs -> inputs, once in initialisation mode (for FMUs that compute
+        # outputs there) and once after it (for those that compute them on exit)
+        for phase in ("in", "after"):
+            for name in self.slaves:
+                self._read(name, s.start_time)
+            for name in self.slaves:
+                self._write(name, s.start_time)
+            if phase == "in":
+                for slave in self.slaves.values():
+                    slave.call("fmi2ExitInitializationMode",
+                               slave.fmu.exitInitializationMode, time=s.start_time)
+        for name in self.slaves:  # recorded inputs: the values just propagated
+            self._read(name, s.start_time)
+        recorder.record(s.start_time, self._row())
+
+    def run(self, recorder: Recorder, progress: Callable[[float], None] | None = None) -> None:
+        s = self.settings
+        self.initialize(recorder)
+        h, order = s.step, self.order
+        steps = [(self.slaves[n], self.slaves[n].fmu.fmi2DoStep) for n in order]
+        jacobi = s.algorithm == "jacobi"
+        every = s.output_every
+        for k in range(s.steps):
+            t = s.start_time + k * h
+            if jacobi:
+                for name in order:
+                    self._write(name, t)
+            for (slave, do_step), name in zip(steps, order):
+                if not jacobi:
+                    self._write(name, t)
+                slave.call("fmi2DoStep", do_step, slave.fmu.component, t, h, 1, time=t)
+                if not jacobi:
+                    self._read(name, t + h)
+            if jacobi:
+                for name in order:
+                    self._read(name, t + h)
+            if (k + 1) % every == 0:
+                recorder.record(s.start_time + (k + 1) * h, self._row())
+            if progress is not None:
+                progress(t + h)
+
+    def close(self) -> None:
+        for slave in self.slaves.values():
+            slave.terminate_and_free()
+
+
+def default_record(checked: CheckedSystem) -> list[Endpoint]:
+    """Every numeric output of every component, in file and model-description order."""
+    return [Endpoint(name, v.name) for name, variables in checked.variables.items()
+            for v in variables.values() if v.causality == "output" and v.type in NUMERIC]
+
+
+def effective_parameters(checked: CheckedSystem) -> dict[str, object]:
+    """Every parameter's value in the run: its binding, else its start value."""
+    values: dict[str, object] = {}
+    for name, variables in checked.variables.items():
+        bound = checked.system.components[name].parameters
+        for v in variables.values():
+            if v.causality == "parameter":
+                value = bound.get(v.name, v.start)
+                if v.type == "Real" and isinstance(value, str):
+                    value = float(value)
+                elif v.type == "Boolean" and isinstance(value, str):
+                    value = value == "true"
+                values[f"{name}.{v.name}"] = value
+    return values
+
+
+def parse_record(checked: CheckedSystem, names: list[str]) -> list[Endpoint]:
+    """``component.variable`` names to record, checked."""
+    endpoints = []
+    for text in names:
+        component, _, variable = text.partition(".")
+        found = checked.variables.get(component, {}).get(variable)
+        if found is None:
+            raise ConfigurationError(f"cannot record {text!r}: no such component.variable "
+                                     f"in {checked.system.source}")
+        if found.type not in NUMERIC:
+            raise ConfigurationError(f"cannot record {text!r}: type {found.type}")
+        endpoints.append(Endpoint(component, variable))
+    return endpoints
+
+
+def simulate(system: str | Path, stop_time: float | None = None, step: float | None = None,
+             start_time: float | None = None, algorithm: str = "gauss-seidel",
+             parameters: dict[str, object] | None = None,
+             parameter_files: list[str | Path] = (), record: list[str] | None = None,
+             output_interval: float | None = None, order: list[str] | None = None,
+             results_file: str | Path | None = None, keep: bool = True,
+             progress: Callable[[float], None] | None = None) -> Results:
+    """Run the SSP system in ``system`` (``.ssd`` or ``.ssp``) and return its results.
+
+    ``parameters`` ({"component.variable": value}) override the ``.ssv`` files of
+    ``parameter_files``, which override the system's own bindings. ``record`` lists the
+    ``component.variable`` to record (default: every output). ``order`` overrides the
+    Gauss-Seidel order. With ``results_file`` the rows are streamed to that CSV as the run
+    goes; with ``keep=False`` no rows are kept in memory (``Results.kept`` is False).
+    ``Results.info`` tells how the run was made (settings, order, parameter values).
+    """
+    workdir = Path(tempfile.mkdtemp(prefix="auv_fmi_master_"))
+    try:
+        description = read_system(Path(system), workdir / "system")
+        settings = make_settings(description, start_time, stop_time, step, algorithm,
+                                 output_interval)
+        checked = check_system(description)
+        overrides: dict[str, object] = {}
+        for path in parameter_files:
+            overrides |= read_ssv(Path(path))
+        overrides |= parameters or {}
+        for key, value in overrides.items():
+            component, _, variable = key.partition(".")
+            if component not in description.components or not variable:
+                raise SystemFileError(f"parameter {key!r}: no component {component!r} in "
+                                      f"{description.source} (use component.variable)")
+            description.components[component].parameters[variable] = check_parameter(
+                checked, Endpoint(component, variable), value, "parameter")
+        if order is None:
+            order = description.order
+        run_order = check_order(description, list(order)) if order else \
+            gauss_seidel_order(description)[0]
+        endpoints = parse_record(checked, record) if record is not None else \
+            default_record(checked)
+        rows = settings.steps // settings.output_every + 1
+        recorder = Recorder([str(e) for e in endpoints], rows,
+                            Path(results_file) if results_file else None, keep)
+        simulation = None
+        try:
+            simulation = Simulation(checked, settings, run_order, endpoints, workdir)
+            simulation.run(recorder, progress)
+        finally:
+            recorder.close()
+            if simulation is not None:
+                simulation.close()
+        info = {
+            "system": str(description.source), "algorithm": settings.algorithm,
+            "start_time": settings.start_time, "stop_time": settings.stop_time,
+            "step": settings.step, "output_interval": settings.step * settings.output_every,
+            "order": run_order, "parameters": effective_parameters(checked),
+        }
+        return recorder.results(info)
+    finally:
+        shutil.rmtree(workdir, ignore_errors=True)

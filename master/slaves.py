@@ -1,0 +1,119 @@
+"""One FMU instance, driven through fmpy's low-level FMU2Slave API.
+
+Every FMI call that fails becomes a SimulationError naming the instance, the call, the
+time and the FMU's own log messages. An instance that returned fmi2Fatal is never called
+again (calling a dead pythonfmu instance can crash the process).
+"""
+
+from __future__ import annotations
+
+import ctypes
+from pathlib import Path
+
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import FMU2Slave, fmi2Boolean, fmi2Integer, fmi2Real, fmi2ValueReference
+from fmpy.model_description import ModelDescription
+
+from master.errors import SimulationError
+from master.fmi_logging import STATUS_NAMES, FmuLog
+
+C_TYPES = {"Real": fmi2Real, "Integer": fmi2Integer, "Enumeration": fmi2Integer,
+           "Boolean": fmi2Boolean}
+
+
+class Slave:
+    """An FMU instance with its log, its liveness and typed get/set by name."""
+
+    def __init__(self, name: str, description: ModelDescription, unzipped: Path):
+        self.name = name
+        self.description = description
+        self.variables = {v.name: v for v in description.modelVariables}
+        self.log = FmuLog(name)
+        self.fmu = FMU2Slave(guid=description.guid, unzipDirectory=str(unzipped),
+                             modelIdentifier=description.coSimulation.modelIdentifier,
+                             instanceName=name)
+        self.instantiated = False
+        self.alive = True  # False after fmi2Fatal: never call the instance again
+        self.failed = False  # after fmi2Error or fmi2Fatal: only terminate/free remain
+
+    def call(self, what: str, function, *args, time: float | None = None):
+        """Run an FMI call; on failure raise SimulationError with the FMU's messages."""
+        try:
+            return function(*args)
+        except FMICallException as error:
+            status = error.status
+            self.failed = True
+            if status >= 4:
+                self.alive = False
+            at = f" at t = {time:.6g} s" if time is not None else ""
+            messages = self.log.errors()
+            detail = ("; the FMU said: " + " | ".join(messages[-3:])) if messages else ""
+            label = STATUS_NAMES[status] if 0 <= status < len(STATUS_NAMES) else status
+            raise SimulationError(f"component {self.name}: {what} failed{at} with "
+                                  f"fmi2{str(label).capitalize()}{detail}",
+                                  self.name, time) from None
+
+    def instantiate(self) -> None:
+        try:
+            self.fmu.instantiate(callbacks=self.log.callbacks, loggingOn=True)
+        except Exception as error:
+            messages = " | ".join(self.log.errors()[-3:])
+            raise SimulationError(f"component {self.name}: cannot instantiate: {error}"
+                                  + (f"; the FMU said: {messages}" if messages else ""),
+                                  self.name) from None
+        self.instantiated = True
+
+    def set_values(self, values: dict[str, object], what: str = "setting start values",
+                   time: float | None = None) -> None:
+        """Set variables by name, grouped by type."""
+        groups: dict[str, tuple[list[int], list]] = {}
+        for name, value in values.items():
+            variable = self.variables[name]
+            kind = "Integer" if variable.type == "Enumeration" else variable.type
+            refs, vals = groups.setdefault(kind, ([], []))
+            refs.append(variable.valueReference)
+            vals.append(value)
+        setters = {"Real": self.fmu.setReal, "Integer": self.fmu.setInteger,
+                   "Boolean": self.fmu.setBoolean, "String": self.fmu.setString}
+        for kind, (refs, vals) in groups.items():
+            if kind == "String":
+                vals = [v.encode("utf-8") for v in vals]
+            self.call(f"{what} ({kind})", setters[kind], refs, vals, time=time)
+
+    def terminate_and_free(self) -> None:
+        """Terminate (if initialised and not dead) and free (if not dead)."""
+        if not self.instantiated or not self.alive:
+            return
+        try:
+            self.fmu.terminate()
+        except Exception:
+            pass
+        try:
+            self.fmu.freeInstance()
+        except Exception:
+            pass
+        self.instantiated = False
+
+
+class ValueBuffer:
+    """Preallocated value references and values of one type for one instance, so that a
+    whole group is read or written with a single FMI call and no allocation."""
+
+    def __init__(self, slave: Slave, kind: str, refs: list[int]):
+        self.slave, self.kind, self.size = slave, kind, len(refs)
+        self.refs = (fmi2ValueReference * len(refs))(*refs)
+        self.values = (C_TYPES[kind] * len(refs))()
+        getter = {"Real": "fmi2GetReal", "Integer": "fmi2GetInteger",
+                  "Boolean": "fmi2GetBoolean"}[kind if kind != "Enumeration" else "Integer"]
+        setter = getter.replace("Get", "Set")
+        self._get = getattr(slave.fmu, getter)
+        self._set = getattr(slave.fmu, setter)
+
+    def read(self, time: float) -> ctypes.Array:
+        self.slave.call(f"fmi2Get{self.kind}", self._get, self.slave.fmu.component, self.refs,
+                        self.size, self.values, time=time)
+        return self.values
+
+    def write(self, time: float) -> None:
+        self.slave.call(f"fmi2Set{self.kind}", self._set, self.slave.fmu.component, self.refs,
+                        self.size, self.values, time=time)

@@ -1,0 +1,220 @@
+"""Read SSP 1.0 system files: a ``.ssd`` file or a ``.ssp`` archive, with inline
+``ssv:ParameterValues`` and external ``.ssv`` parameter files.
+
+fmpy's ``fmpy.ssp.ssd.read_ssd`` reads only ``.ssp`` archives and its ``simulate_ssp``
+ignores parameter bindings, so the structure is read here; the files are still checked
+against the SSP schemas that fmpy ships. XML is parsed without DTDs, entities or network
+access, and archives are unpacked only inside the run's own folder.
+"""
+
+from __future__ import annotations
+
+import zipfile
+from pathlib import Path, PurePosixPath
+
+from lxml import etree
+
+from master.errors import SystemFileError
+from master.system import Component, Connection, Endpoint, SystemDescription
+
+NS = {
+    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+}
+#: ``ssc:Annotation`` type of the master's settings in a system file. Its one child element
+#: (any name) may carry ``stepSize`` (the communication step; SSP 1.0 has no place for it)
+#: and ``order`` (the Gauss-Seidel order, component names separated by spaces or commas).
+ANNOTATION_TYPE = "org.auv-fmi.master"
+MAX_ARCHIVE_BYTES = 4 << 30  # refuse archives that unpack to more than 4 GiB
+
+
+def _parser() -> etree.XMLParser:
+    return etree.XMLParser(resolve_entities=False, no_network=True, load_dtd=False,
+                           dtd_validation=False, huge_tree=False, remove_comments=True)
+
+
+def parse_xml(path: Path, schema: str | None = None) -> etree._Element:
+    """Parse ``path`` safely; reject DTDs; validate against an SSP schema of fmpy."""
+    try:
+        tree = etree.parse(str(path), _parser())
+    except OSError as error:
+        raise SystemFileError(f"{path}: cannot read: {error}") from None
+    except etree.XMLSyntaxError as error:
+        raise SystemFileError(f"{path}: not well-formed XML: {error}") from None
+    if tree.docinfo.doctype:
+        raise SystemFileError(f"{path}: a DOCTYPE (DTD, entity declarations) is not allowed "
+                              "in SSP files")
+    root = tree.getroot()
+    if schema is not None:
+        from fmpy.ssp.ssd import validate_tree
+
+        try:
+            validate_tree(root, schema)
+        except Exception as error:
+            raise SystemFileError(f"{path}: does not follow the SSP 1.0 schema: "
+                                  f"{error}") from None
+    return root
+
+
+def extract_archive(archive: Path, folder: Path) -> Path:
+    """Unpack the ``.ssp`` ``archive`` into ``folder`` (entries must stay inside it);
+    return the path of its SystemStructure.ssd."""
+    try:
+        zf = zipfile.ZipFile(archive)
+    except (OSError, zipfile.BadZipFile) as error:
+        raise SystemFileError(f"{archive}: not a readable SSP (zip) archive: {error}") from None
+    with zf:
+        total = 0
+        root = folder.resolve()
+        for info in zf.infolist():
+            name = PurePosixPath(info.filename.replace("\\", "/"))
+            target = (root / name).resolve()
+            if name.is_absolute() or ".." in name.parts or ":" in info.filename or \
+                    not target.is_relative_to(root):
+                raise SystemFileError(f"{archive}: entry {info.filename!r} would be written "
+                                      "outside the extraction folder; refusing the archive")
+            if (info.external_attr >> 16) & 0o170000 == 0o120000:
+                raise SystemFileError(f"{archive}: entry {info.filename!r} is a symbolic link;"
+                                      " refusing the archive")
+            total += info.file_size
+            if total > MAX_ARCHIVE_BYTES:
+                raise SystemFileError(f"{archive}: unpacks to more than "
+                                      f"{MAX_ARCHIVE_BYTES >> 30} GiB; refusing the archive")
+        zf.extractall(root)
+    ssd = root / "SystemStructure.ssd"
+    if not ssd.is_file():
+        raise SystemFileError(f"{archive}: has no SystemStructure.ssd at its root")
+    return ssd
+
+
+def _value(parameter: etree._Element, where: str):
+    name = parameter.get("name")
+    for kind, convert in (("Real", float), ("Integer", int), ("Boolean", _boolean),
+                          ("String", str)):
+        element = parameter.find(f"ssv:{kind}", NS)
+        if element is not None:
+            raw = element.get("value")
+            try:
+                return name, convert(raw)
+            except (TypeError, ValueError):
+                raise SystemFileError(f"{where}: parameter {name}: {raw!r} is not a valid "
+                                      f"{kind}") from None
+    raise SystemFileError(f"{where}: parameter {name}: only Real, Integer, Boolean and String "
+                          "values are supported")
+
+
+def _boolean(raw: str) -> bool:
+    if raw in ("true", "1"):
+        return True
+    if raw in ("false", "0"):
+        return False
+    raise ValueError(raw)
+
+
+def parameter_set(element: etree._Element, where: str) -> dict[str, object]:
+    """The parameters of an ``ssv:ParameterSet`` element, by name."""
+    return dict(_value(p, where) for p in element.findall("ssv:Parameters/ssv:Parameter", NS))
+
+
+def read_ssv(path: Path) -> dict[str, object]:
+    """The parameters of a ``.ssv`` file, by name."""
+    root = parse_xml(path, "SystemStructureParameterValues.xsd")
+    return parameter_set(root, str(path))
+
+
+def _bindings(element: etree._Element, base: Path, where: str) -> dict[str, object]:
+    values: dict[str, object] = {}
+    for binding in element.findall("ssd:ParameterBindings/ssd:ParameterBinding", NS):
+        if binding.find("ssd:ParameterMapping", NS) is not None:
+            raise SystemFileError(f"{where}: parameter mappings (.ssm) are not supported")
+        prefix = binding.get("prefix", "")
+        found: dict[str, object] = {}
+        source = binding.get("source")
+        if source is not None:
+            found |= read_ssv(_resolve(base, source, where))
+        for inline in binding.findall("ssd:ParameterValues/ssv:ParameterSet", NS):
+            found |= parameter_set(inline, where)
+        values |= {prefix + name: value for name, value in found.items()}
+    return values
+
+
+def _resolve(base: Path, source: str, where: str) -> Path:
+    if source.startswith("file:"):
+        source = source[5:].lstrip("/") if not source.startswith("file:///") else source[7:]
+    path = Path(source)
+    path = path if path.is_absolute() else base / path
+    if not path.exists():
+        raise SystemFileError(f"{where}: file {path} does not exist")
+    return path
+
+
+def _master_settings(system: etree._Element, where: str) -> tuple[float | None, list | None]:
+    for annotation in system.findall("ssd:Annotations/ssc:Annotation", NS):
+        if annotation.get("type") != ANNOTATION_TYPE or len(annotation) == 0:
+            continue
+        settings = annotation[0]
+        step, order = settings.get("stepSize"), settings.get("order")
+        try:
+            step = float(step) if step is not None else None
+        except ValueError:
+            raise SystemFileError(f"{where}: annotation {ANNOTATION_TYPE}: stepSize "
+                                  f"{step!r} is not a number") from None
+        return step, order.replace(",", " ").split() if order else None
+    return None, None
+
+
+def read_system(path: Path, workdir: Path) -> SystemDescription:
+    """Read the system in ``path`` (``.ssd`` or ``.ssp``; an archive is unpacked into
+    ``workdir``). FMU and ``.ssv`` sources are relative to the ``.ssd`` file."""
+    path = Path(path)
+    if not path.is_file():
+        raise SystemFileError(f"system file {path} does not exist")
+    ssd = extract_archive(path, workdir) if path.suffix.lower() == ".ssp" else path
+    where = str(path)
+    root = parse_xml(ssd, "SystemStructureDescription.xsd")
+    system = root.find("ssd:System", NS)
+    if system is None:
+        raise SystemFileError(f"{where}: no ssd:System element")
+    base = ssd.parent
+    if system.find("ssd:Elements/ssd:System", NS) is not None:
+        raise SystemFileError(f"{where}: nested systems are not supported")
+    components: dict[str, Component] = {}
+    for element in system.findall("ssd:Elements/ssd:Component", NS):
+        name, source = element.get("name"), element.get("source")
+        if name in components:
+            raise SystemFileError(f"{where}: two components are named {name!r}")
+        kind = element.get("type", "application/x-fmu-sharedlibrary")
+        if kind != "application/x-fmu-sharedlibrary":
+            raise SystemFileError(f"{where}: component {name}: type {kind!r} is not an FMU")
+        fmu = Path(source[5:] if source.startswith("file:") else source)
+        components[name] = Component(name, fmu if fmu.is_absolute() else base / fmu,
+                                     _bindings(element, base, f"{where}, component {name}"))
+    for name, value in _bindings(system, base, where).items():
+        component, _, variable = name.partition(".")
+        if component not in components or not variable:
+            raise SystemFileError(f"{where}: system parameter {name!r} does not name "
+                                  "component.variable of a component of the system")
+        components[component].parameters[variable] = value
+    connections = []
+    for c in system.findall("ssd:Connections/ssd:Connection", NS):
+        start = Endpoint(c.get("startElement"), c.get("startConnector"))
+        end = Endpoint(c.get("endElement"), c.get("endConnector"))
+        if start.component is None or end.component is None:
+            raise SystemFileError(f"{where}: connection {start} -> {end} to the system's own "
+                                  "connectors is not supported")
+        transformation = c.find("ssc:LinearTransformation", NS)
+        if transformation is None:
+            transformation = c.find("ssd:LinearTransformation", NS)
+        factor = float(transformation.get("factor", 1.0)) if transformation is not None else 1.0
+        offset = float(transformation.get("offset", 0.0)) if transformation is not None else 0.0
+        connections.append(Connection(start, end, factor, offset))
+    step, order = _master_settings(system, where)
+    description = SystemDescription(system.get("name", path.stem), path, components,
+                                    connections, step=step, order=order)
+    experiment = root.find("ssd:DefaultExperiment", NS)
+    if experiment is not None:
+        description.start_time = float(experiment.get("startTime", 0.0))
+        stop = experiment.get("stopTime")
+        description.stop_time = float(stop) if stop is not None else None
+    return description

@@ -1,0 +1,54 @@
+"""The system description the master runs: components, connections, parameters and the
+default experiment. Independent of the file format it was read from."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+
+@dataclass(frozen=True)
+class Endpoint:
+    """``component.variable``."""
+
+    component: str
+    variable: str
+
+    def __str__(self) -> str:
+        return f"{self.component}.{self.variable}"
+
+
+@dataclass(frozen=True)
+class Connection:
+    """start (an output) -> end (an input), optionally end = factor * start + offset."""
+
+    start: Endpoint
+    end: Endpoint
+    factor: float = 1.0
+    offset: float = 0.0
+
+    def __str__(self) -> str:
+        return f"{self.start} -> {self.end}"
+
+
+@dataclass
+class Component:
+    """One FMU instance of the system, with the start values bound to it."""
+
+    name: str
+    fmu: Path
+    parameters: dict[str, object] = field(default_factory=dict)
+
+
+@dataclass
+class SystemDescription:
+    """Components (in file order), connections and default experiment."""
+
+    name: str
+    source: Path
+    components: dict[str, Component]
+    connections: list[Connection]
+    start_time: float = 0.0
+    stop_time: float | None = None
+    step: float | None = None
+    order: list[str] | None = None  # Gauss-Seidel order given in the file, if any

@@ -1,0 +1,99 @@
+"""systems/paper.ssd through the master: equal to the in-process loop under
+Gauss-Seidel, and the CLI's run, report and plot."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from auv_fmi.closed_loop import Scenario
+from auv_fmi.closed_loop import simulate as in_process
+from master import simulate
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture(scope="module")
+def paper_ssd(fmu_dir, tmp_path_factory) -> Path:
+    """systems/paper.ssd next to a fmus/ folder built from this checkout."""
+    folder = tmp_path_factory.mktemp("paper")
+    (folder / "systems").mkdir()
+    shutil.copytree(fmu_dir, folder / "fmus")
+    for name in ("paper.ssd", "bluerov2.ssv"):
+        shutil.copy(ROOT / "systems" / name, folder / "systems" / name)
+    return folder / "systems" / "paper.ssd"
+
+
+def test_gauss_seidel_equals_the_in_process_loop_at_every_step(paper_ssd):
+    cosim = simulate(paper_ssd)
+    assert cosim.info["order"] == ["controller", "reference", "plant"]
+    truth = in_process(Scenario())
+    assert len(cosim.time) == len(truth["time"]) == 30001
+    for name in ("plant.x", "plant.y", "plant.z"):
+        assert np.abs(cosim[name] - truth[name]).max() <= 1e-9, name
+    np.testing.assert_array_equal(cosim["controller.tau_u"], truth["controller.tau_u"])
+
+
+def test_jacobi_runs_with_one_more_sample_of_delay(paper_ssd):
+    names = ["plant.x", "plant.tau_u", "controller.tau_u"]
+    jacobi = simulate(paper_ssd, stop_time=20.0, algorithm="jacobi", record=names)
+    gs = simulate(paper_ssd, stop_time=20.0, record=names)
+    # the plant's input over [0, h]: the controller's first thrust under Gauss-Seidel,
+    # its initial output (no sample yet: 0) under Jacobi
+    assert gs["plant.tau_u"][1] == gs["controller.tau_u"][1] > 0.0
+    assert jacobi["plant.tau_u"][1] == 0.0
+    # and from then on the thrust computed one step earlier
+    np.testing.assert_array_equal(jacobi["plant.tau_u"][2:], jacobi["controller.tau_u"][1:-1])
+    assert abs(jacobi["plant.x"][-1] - gs["plant.x"][-1]) > 1e-6
+
+
+def run_cli(*args: str, cwd: Path) -> subprocess.CompletedProcess:
+    command = [str(Path(sys.executable).with_name("auv-fmi")), *args]
+    return subprocess.run(command, cwd=cwd, capture_output=True, text=True)
+
+
+def test_cli_run_report_plot(paper_ssd):
+    root = paper_ssd.parent.parent
+    done = run_cli("run", "systems/paper.ssd", "--stop-time", "80", "--out", "out", cwd=root)
+    assert done.returncode == 0, done.stderr
+    assert "gauss-seidel, order controller -> reference -> plant" in done.stdout
+    assert "horizontal error over [60, T] s" in done.stdout
+    metrics = json.loads((root / "out" / "metrics.json").read_text())
+    assert metrics["horizontal_max"] < 0.01 and metrics["true_sigma_u"] == 10.0
+    plotted = run_cli("plot", "out", cwd=root)
+    assert plotted.returncode == 0, plotted.stderr
+    for name in ("fig2_path3d", "fig3_errors", "fig4_estimates", "thrusts"):
+        png = root / "out" / f"{name}.png"
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_cli_parameters_file_and_param(paper_ssd):
+    root = paper_ssd.parent.parent
+    done = run_cli("run", "systems/paper.ssd", "--stop-time", "1", "--parameters",
+                   "systems/bluerov2.ssv", "--param", "plant.sigma_u=3", "--out", "blue",
+                   cwd=root)
+    assert done.returncode == 0, done.stderr
+    info = json.loads((root / "blue" / "run.json").read_text())
+    assert info["parameters"]["plant.m_u"] == 17.0
+    assert info["parameters"]["controller.k_uu"] == 18.18
+    assert info["parameters"]["plant.sigma_u"] == 3.0
+
+
+@pytest.mark.parametrize(("args", "words"), [
+    (["run", "systems/missing.ssd"], "system file systems/missing.ssd does not exist"),
+    (["run", "systems/paper.ssd", "--param", "plant.nope=1"],
+     "parameter plant.nope: component plant has no variable 'nope'"),
+    (["run", "systems/paper.ssd", "--step", "0.007"], "does not fit the horizon"),
+    (["report", "nowhere"], "nowhere/results.csv does not exist"),
+])
+def test_cli_errors_are_clear(paper_ssd, args, words):
+    done = run_cli(*args, cwd=paper_ssd.parent.parent)
+    assert done.returncode != 0
+    assert words in done.stderr
+    assert "Traceback" not in done.stderr
