@@ -1,5 +1,5 @@
 # Two entry points that do all the set-up on a fresh machine:
-#   make demo   create .venv, install, build the FMUs, run the demo scenario
+#   make demo   create .venv, install, build the FMUs, run the paper scenario, plot
 #   make test   the same set-up, then the whole test suite
 PYTHON ?= python3
 VENV := .venv
@@ -18,7 +18,8 @@ fmus: $(STAMP)
 	$(BIN)/auv-fmi build --out fmus
 
 demo: fmus
-	$(BIN)/auv-fmi plant-demo --fmu fmus/AUVPlant.fmu
+	$(BIN)/auv-fmi run systems/paper.ssd --out results/paper
+	$(BIN)/auv-fmi plot results/paper
 
 # pytest exits 5 when it collected no test; that is a failure here like any non-zero code.
 test: fmus
