@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from controller_fmu import OUTPUTS, ARCController, ARCParameters
+from master.simulation import communication_time
 from plant_fmu.core import STATE_NAMES, AUVPlantModel, Disturbance, VehicleParameters
 from reference_fmu.core import OUTPUT_NAMES, Helix
 
@@ -49,13 +50,15 @@ def simulate(scenario: Scenario | None = None) -> dict[str, np.ndarray]:
     refs[0] = sc.helix.evaluate(0.0)
     outs[0] = [controller.outputs[name] for name in OUTPUTS]
     for k in range(n):
-        t = k * sc.step
-        out = controller.step(t, sc.step, plant.state, refs[k])
-        plant.step(t, sc.step, out["tau_u"], out["tau_r"], out["tau_w"])
+        # communication points and steps as the master makes them
+        t = communication_time(k, 0.0, sc.step)
+        h = communication_time(k + 1, 0.0, sc.step) - t
+        out = controller.step(t, h, plant.state, refs[k])
+        plant.step(t, h, out["tau_u"], out["tau_r"], out["tau_w"])
         states[k + 1] = plant.state
-        refs[k + 1] = sc.helix.evaluate(t + sc.step)  # as the FMU does: t + h
+        refs[k + 1] = sc.helix.evaluate(t + h)  # as the FMU does
         outs[k + 1] = [out[name] for name in OUTPUTS]
-    results = {"time": np.arange(n + 1) * sc.step}
+    results = {"time": np.array([communication_time(k, 0.0, sc.step) for k in range(n + 1)])}
     results |= {f"plant.{name}": states[:, i] for i, name in enumerate(STATE_NAMES)}
     results |= {f"reference.{name}": refs[:, i] for i, name in enumerate(OUTPUT_NAMES)}
     results |= {f"controller.{name}": outs[:, i] for i, name in enumerate(OUTPUTS)}

@@ -35,6 +35,21 @@ class Settings:
     algorithm: str
     output_every: int  # record every n-th communication point
 
+    def time(self, k: int) -> float:
+        """Communication point k, see :func:`communication_time`."""
+        return communication_time(k, self.start_time, self.step)
+
+
+def communication_time(k: int, start: float, step: float) -> float:
+    """t_k = start + k step, computed on an integer nanosecond grid when start and step are
+    whole nanoseconds (as libcosim does): t_k is then the double nearest to the exact
+    decimal time (22.65, not 22.650000000000002), with no accumulated round-off, and the
+    same instants as other masters that count in nanoseconds."""
+    start_ns, step_ns = round(start * 1e9), round(step * 1e9)
+    if start_ns / 1e9 == start and step_ns / 1e9 == step and abs(start_ns) < 2**53:
+        return (start_ns + k * step_ns) / 1e9
+    return start + k * step
+
 
 def make_settings(system: SystemDescription, start_time: float | None, stop_time: float | None,
                   step: float | None, algorithm: str, output_interval: float | None
@@ -179,12 +194,15 @@ class Simulation:
     def run(self, recorder: Recorder, progress: Callable[[float], None] | None = None) -> None:
         s = self.settings
         self.initialize(recorder)
-        h, order = s.step, self.order
+        order = self.order
         steps = [(self.slaves[n], self.slaves[n].fmu.fmi2DoStep) for n in order]
         jacobi = s.algorithm == "jacobi"
         every = s.output_every
         for k in range(s.steps):
-            t = s.start_time + k * h
+            # the step passed is t_{k+1} - t_k, exact in floating point, so that t + h is
+            # exactly the next communication point (libcosim does the same)
+            t, t_next = s.time(k), s.time(k + 1)
+            h = t_next - t
             if jacobi:
                 for name in order:
                     self._write(name, t)
@@ -193,14 +211,14 @@ class Simulation:
                     self._write(name, t)
                 slave.call("fmi2DoStep", do_step, slave.fmu.component, t, h, 1, time=t)
                 if not jacobi:
-                    self._read(name, t + h)
+                    self._read(name, t_next)
             if jacobi:
                 for name in order:
-                    self._read(name, t + h)
+                    self._read(name, t_next)
             if (k + 1) % every == 0:
-                recorder.record(s.start_time + (k + 1) * h, self._row())
+                recorder.record(t_next, self._row())
             if progress is not None:
-                progress(t + h)
+                progress(t_next)
 
     def close(self) -> None:
         for slave in self.slaves.values():

@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import shutil
 from pathlib import Path
 
 import pytest
 
 from auv_fmi.build import build_all
 from tests.fmu_tools import Instance
+
+ROOT = Path(__file__).resolve().parent.parent
 
 
 @pytest.fixture(scope="session")
@@ -33,3 +36,14 @@ def open_fmu(fmu_dir):
     yield factory
     for instance in reversed(opened):
         instance.close()
+
+
+@pytest.fixture(scope="session")
+def paper_ssd(fmu_dir, tmp_path_factory) -> Path:
+    """systems/paper.ssd next to a fmus/ folder built from this checkout."""
+    folder = tmp_path_factory.mktemp("paper")
+    (folder / "systems").mkdir()
+    shutil.copytree(fmu_dir, folder / "fmus")
+    for name in ("paper.ssd", "bluerov2.ssv"):
+        shutil.copy(ROOT / "systems" / name, folder / "systems" / name)
+    return folder / "systems" / "paper.ssd"

@@ -4,7 +4,6 @@ Gauss-Seidel, and the CLI's run, report and plot."""
 from __future__ import annotations
 
 import json
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -17,17 +16,6 @@ from auv_fmi.closed_loop import simulate as in_process
 from master import simulate
 
 ROOT = Path(__file__).resolve().parent.parent
-
-
-@pytest.fixture(scope="module")
-def paper_ssd(fmu_dir, tmp_path_factory) -> Path:
-    """systems/paper.ssd next to a fmus/ folder built from this checkout."""
-    folder = tmp_path_factory.mktemp("paper")
-    (folder / "systems").mkdir()
-    shutil.copytree(fmu_dir, folder / "fmus")
-    for name in ("paper.ssd", "bluerov2.ssv"):
-        shutil.copy(ROOT / "systems" / name, folder / "systems" / name)
-    return folder / "systems" / "paper.ssd"
 
 
 def test_gauss_seidel_equals_the_in_process_loop_at_every_step(paper_ssd):
