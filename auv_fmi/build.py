@@ -44,6 +44,10 @@ FMUS = (
 )
 
 
+#: Every FMU saves, restores and serialises its complete state (GuardedSlave).
+STATE_OPTIONS = ("--handle-state", "--serialize-state")
+
+
 class BuildError(RuntimeError):
     """An FMU could not be built."""
 
@@ -105,7 +109,7 @@ def build_all(out: Path, specs: tuple[FmuSpec, ...] = FMUS, status_bridge: bool 
     with tempfile.TemporaryDirectory(prefix="auv_fmi_build_") as workdir:
         bridge = compile_bridge(Path(workdir)) if status_bridge else None
         for spec in specs:
-            fmu = build_pythonfmu(spec, out)
+            fmu = build_pythonfmu(spec, out, STATE_OPTIONS)
             if bridge is not None:
                 install_bridge(fmu, spec.identifier, bridge)
             built.append(fmu)

@@ -68,6 +68,38 @@ class ARCController:
         self.outputs |= dict(zip(ESTIMATE_OUTPUTS, self.rls.theta.tolist()))
         self.outputs["stage"] = 1.0
 
+    # ------------------------------------------------------------------ state
+    def save(self) -> dict:
+        """The complete dynamic state, JSON-able (lists and floats), no aliasing."""
+        f = self.regression_filter
+        return {
+            "theta": self.rls.theta.tolist(), "Gamma": self.rls.Gamma.tolist(),
+            "frozen": self.rls.frozen,
+            "command_filters": [cf.state() for cf in self.filters],
+            "regression_linear": None if f.linear is None else f.linear.tolist(),
+            "regression_held": None if f.held is None else f.held.tolist(),
+            "time": self.time, "beta": self.beta,
+            "signals": None if self.signals is None else self.signals.tolist(),
+            "applied": list(self.applied), "outputs": dict(self.outputs),
+        }
+
+    def restore(self, state: dict) -> None:
+        """Restore what :meth:`save` returned (the parameters must be the same)."""
+        self.rls.theta = np.array(state["theta"], float)
+        self.rls.Gamma = np.array(state["Gamma"], float)
+        self.rls.frozen = state["frozen"]
+        for cf, saved in zip(self.filters, state["command_filters"]):
+            cf.set_state(saved)
+        f = self.regression_filter
+        f.linear = None if state["regression_linear"] is None else np.array(
+            state["regression_linear"], float)
+        f.held = None if state["regression_held"] is None else np.array(
+            state["regression_held"], float)
+        self.time, self.beta = state["time"], state["beta"]
+        self.signals = None if state["signals"] is None else np.array(state["signals"], float)
+        self.applied = tuple(state["applied"])
+        self.outputs = dict(state["outputs"])
+
     # ------------------------------------------------------------------ objectives
     def objectives(self, state, ref, betadot: float) -> Objectives:
         """Errors (5)-(9) and virtual controls (13)-(15), (19)-(20), blended."""

@@ -61,6 +61,14 @@ class ARCController(Fmi2Slave):
                                              for f in fields(ARCParameters)}))
         self._publish(self.core.outputs)
 
+    def save_core(self) -> dict:
+        return self.core.save()
+
+    def restore_core(self, state: dict) -> None:
+        self.core = ARCCore(ARCParameters(**{f.name: getattr(self, f.name)
+                                             for f in fields(ARCParameters)}))
+        self.core.restore(state)
+
     def step(self, t: float, h: float) -> None:
         values = [getattr(self, name) for name in INPUTS]
         check_inputs(INPUTS, values, t)

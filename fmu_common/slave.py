@@ -9,9 +9,13 @@ the Python object; calling that instance again (even fmi2Terminate) can crash th
   pythonfmu reports as fmi2Discard, and the instance stays alive for terminate/free;
 * the native status bridge (``status_bridge.c``), which ``auv-fmi build`` installs as the
   FMU's binary in front of pythonfmu's, reads that state through a hidden value reference
-  (:data:`STATUS_VR`) after fmi2ExitInitializationMode and after a discarded fmi2DoStep, and
-  returns fmi2Error to the host. Without the bridge (no C compiler at build time) the same
+  (:data:`STATUS_VR`) after fmi2ExitInitializationMode, fmi2SetFMUstate and
+  fmi2DeSerializeFMUstate, and after a discarded fmi2DoStep, and returns fmi2Error to the
+  host. Without the bridge (no C compiler at build time) the same
   failure shows up as fmi2Discard at the first step, with the same log message.
+
+FMU state (fmi2GetFMUstate/SetFMUstate, serialised as JSON) covers every registered
+variable plus what :meth:`GuardedSlave.save_core` returns.
 
 The class statement of a slave must read ``class Name(Fmi2Slave):`` for pythonfmu's loader to
 find it, so the slave scripts import this class under that name.
@@ -72,6 +76,14 @@ class GuardedSlave(Fmi2Slave):
                                     initial=Fmi2Initial.exact, description=description))
 
     # -- hooks for subclasses --
+    def save_core(self) -> dict:
+        """Hidden state beyond the registered variables (integrator, filters, estimates),
+        as a JSON-able dict of fresh objects (no aliasing of the live state)."""
+        return {}
+
+    def restore_core(self, state: dict) -> None:
+        """Restore what :meth:`save_core` returned."""
+
     def initialize(self) -> None:
         """Validate parameters and prepare the model; raise ParameterError if invalid."""
 
@@ -89,6 +101,30 @@ class GuardedSlave(Fmi2Slave):
                      "error state after an earlier error", Fmi2Status.error)
             return False
         return self._guard("doStep", self.step, current_time, step_size)
+
+    def _get_fmu_state(self):
+        """The complete state, for fmi2GetFMUstate and (as JSON) fmi2SerializeFMUstate:
+        every registered variable, the error status and the core's hidden state."""
+        try:
+            return {"variables": {v.name: v.getter() for v in self.vars.values()},
+                    "status": int(self._status), "core": self.save_core()}
+        except Exception as error:  # never let an exception become fmi2Fatal
+            self.fail(f"{self.modelName} '{self.instance_name}': saving the state failed "
+                      f"with {type(error).__name__}: {error}")
+            return {"variables": {}, "status": int(self._status), "core": None}
+
+    def _set_fmu_state(self, state):
+        try:
+            for variable in self.vars.values():
+                if variable.name in state["variables"] and variable.setter is not None:
+                    variable.setter(state["variables"][variable.name])
+            if state["core"] is None:
+                raise ValueError("the state was saved from an instance in the error state")
+            self.restore_core(state["core"])
+            self._status = Fmi2Status(state["status"])
+        except Exception as error:
+            self.fail(f"{self.modelName} '{self.instance_name}': restoring the state failed "
+                      f"with {type(error).__name__}: {error}")
 
     def get_integer(self, vrs):
         if len(vrs) == 1 and vrs[0] == STATUS_VR:

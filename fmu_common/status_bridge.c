@@ -5,8 +5,8 @@
  * which the instance is gone) or as fmi2Discard (do_step returned False). An FMI host
  * expects fmi2Error for an invalid parameter or input. This library forwards every FMI 2.0
  * call to pythonfmu's library, which `auv-fmi build` ships beside it as
- * "pythonfmu-export.so", and after fmi2ExitInitializationMode, and after a discarded
- * fmi2DoStep, it reads the slave's own status through a hidden Integer value reference
+ * "pythonfmu-export.so", and after fmi2ExitInitializationMode and fmi2SetFMUstate, and
+ * after a discarded fmi2DoStep, it reads the slave's own status through a hidden Integer value reference
  * (fmu_common.slave.STATUS_VR) and returns it when it is worse than the call's.
  * No other call is touched, so the fast path costs nothing.
  */
@@ -115,7 +115,11 @@ FORWARD(SetInteger, (fmi2Component c, const fmi2ValueReference vr[], size_t n, c
 FORWARD(SetBoolean, (fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Boolean v[]), (c, vr, n, v))
 FORWARD(SetString, (fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2String v[]), (c, vr, n, v))
 FORWARD(GetFMUstate, (fmi2Component c, fmi2FMUstate *s), (c, s))
-FORWARD(SetFMUstate, (fmi2Component c, fmi2FMUstate s), (c, s))
+fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate s)
+{
+    fmi2Status status = p_SetFMUstate ? p_SetFMUstate(c, s) : fmi2Error;
+    return status == fmi2OK ? worse(status, slave_status(c)) : status;
+}
 FORWARD(FreeFMUstate, (fmi2Component c, fmi2FMUstate *s), (c, s))
 FORWARD(SerializedFMUstateSize, (fmi2Component c, fmi2FMUstate s, size_t *n), (c, s, n))
 FORWARD(SerializeFMUstate, (fmi2Component c, fmi2FMUstate s, fmi2Byte b[], size_t n), (c, s, b, n))

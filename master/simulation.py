@@ -192,13 +192,18 @@ class Simulation:
         recorder.record(s.start_time, self._row())
 
     def run(self, recorder: Recorder, progress: Callable[[float], None] | None = None) -> None:
-        s = self.settings
         self.initialize(recorder)
+        self.advance(recorder, 0, self.settings.steps, progress)
+
+    def advance(self, recorder: Recorder | None, first: int, last: int,
+                progress: Callable[[float], None] | None = None) -> None:
+        """Macro steps ``first`` .. ``last - 1`` (from t_first to t_last)."""
+        s = self.settings
         order = self.order
         steps = [(self.slaves[n], self.slaves[n].fmu.fmi2DoStep) for n in order]
         jacobi = s.algorithm == "jacobi"
         every = s.output_every
-        for k in range(s.steps):
+        for k in range(first, last):
             # the step passed is t_{k+1} - t_k, exact in floating point, so that t + h is
             # exactly the next communication point (libcosim does the same)
             t, t_next = s.time(k), s.time(k + 1)
@@ -215,10 +220,23 @@ class Simulation:
             if jacobi:
                 for name in order:
                     self._read(name, t_next)
-            if (k + 1) % every == 0:
+            if recorder is not None and (k + 1) % every == 0:
                 recorder.record(t_next, self._row())
             if progress is not None:
                 progress(t_next)
+
+    def save_states(self) -> dict:
+        """fmi2GetFMUstate of every instance (the master's own state is the outputs it
+        read, which :meth:`restore_states` reads again)."""
+        return {name: slave.call("fmi2GetFMUstate", slave.fmu.getFMUstate)
+                for name, slave in self.slaves.items()}
+
+    def restore_states(self, states: dict, time: float) -> None:
+        """fmi2SetFMUstate of every instance, then re-read their outputs."""
+        for name, slave in self.slaves.items():
+            slave.call("fmi2SetFMUstate", slave.fmu.setFMUstate, states[name], time=time)
+        for name in self.slaves:
+            self._read(name, time)
 
     def close(self) -> None:
         for slave in self.slaves.values():

@@ -83,6 +83,17 @@ class AUVPlant(Fmi2Slave):
         """Build the parameter dataclass ``spec`` from the FMU's parameter attributes."""
         return spec(**{f.name: getattr(self, f.name) for f in fields(spec)})
 
+    def save_core(self) -> dict:
+        return {"state": list(self.model.state) if self.model else None,
+                "start_time": self._start_time}
+
+    def restore_core(self, state: dict) -> None:
+        self._start_time = state["start_time"]
+        if state["state"] is not None:
+            if self.model is None:
+                self.initialize()
+            self.model.state = tuple(state["state"])
+
     def step(self, t: float, h: float) -> None:
         inputs = (self.tau_u, self.tau_r, self.tau_w)
         ext = (self.ext_u, self.ext_v, self.ext_r, self.ext_w)

@@ -40,6 +40,13 @@ class HelixReference(Fmi2Slave):
         self.helix = Helix(**{name: getattr(self, name) for name in PARAMETERS})
         self._publish(self._start_time)
 
+    def save_core(self) -> dict:
+        return {"start_time": self._start_time}
+
+    def restore_core(self, state: dict) -> None:
+        self._start_time = state["start_time"]
+        self.helix = Helix(**{name: getattr(self, name) for name in PARAMETERS})
+
     def step(self, t: float, h: float) -> None:
         self._publish(t + h)
 

@@ -1,0 +1,63 @@
+"""FMU state: save at 100 s, run to 200 s, restore, run again: bit-identical, also
+through serialisation. Covers every hidden state (integrator, filters, covariance)."""
+
+from __future__ import annotations
+
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from master.recorder import Recorder
+from master.simulation import Simulation, default_record, make_settings
+from master.ssp import read_system
+from master.validation import check_system
+
+
+@pytest.fixture
+def paper_simulation(paper_ssd):
+    with tempfile.TemporaryDirectory() as folder:
+        system = read_system(paper_ssd, Path(folder))
+        checked = check_system(system)
+        settings = make_settings(system, None, 200.0, None, "gauss-seidel", None)
+        endpoints = default_record(checked)
+        simulation = Simulation(checked, settings, ["controller", "reference", "plant"],
+                                endpoints, Path(folder))
+        try:
+            yield simulation, len(endpoints)
+        finally:
+            simulation.close()
+
+
+def run_to_200(simulation, columns) -> np.ndarray:
+    recorder = Recorder([str(i) for i in range(columns)], 10001)
+    simulation.advance(recorder, 10000, 20000)
+    return recorder.results().table
+
+
+def test_every_fmu_advertises_state_handling(paper_ssd):
+    with tempfile.TemporaryDirectory() as folder:
+        checked = check_system(read_system(paper_ssd, Path(folder)))
+    for description in checked.descriptions.values():
+        assert description.coSimulation.canGetAndSetFMUstate
+        assert description.coSimulation.canSerializeFMUstate
+
+
+def test_restored_state_replays_bit_for_bit(paper_simulation):
+    simulation, columns = paper_simulation
+    simulation.initialize(Recorder(["x"] * columns, 1))
+    simulation.advance(None, 0, 10000)
+    saved = simulation.save_states()
+    serialized = {name: simulation.slaves[name].fmu.serializeFMUstate(state)
+                  for name, state in saved.items()}
+    first = run_to_200(simulation, columns)
+    simulation.restore_states(saved, 100.0)
+    second = run_to_200(simulation, columns)
+    assert np.array_equal(first, second)  # bit-identical, every output at every step
+    deserialized = {name: simulation.slaves[name].fmu.deSerializeFMUstate(data)
+                    for name, data in serialized.items()}
+    simulation.restore_states(deserialized, 100.0)
+    third = run_to_200(simulation, columns)
+    assert np.array_equal(first, third)
+    assert first[-1, 0] == 200.0 and np.ptp(first[:, 1:], axis=0).max() > 0.0
