@@ -1,4 +1,5 @@
-"""Build the project's FMUs with pythonfmu, then install the status bridge.
+"""Build the project's FMUs with pythonfmu, then post-process them: units in
+modelDescription.xml (auv_fmi.units) and the status bridge in front of pythonfmu's binary.
 
 Each FMU is built by pythonfmu's own command line in a child process, so that the slave
 modules imported while building do not stay in this interpreter, where a later FMU load
@@ -17,6 +18,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import fmpy
+
+from auv_fmi.units import add_units_to_fmu
 
 log = logging.getLogger(__name__)
 
@@ -110,6 +113,7 @@ def build_all(out: Path, specs: tuple[FmuSpec, ...] = FMUS, status_bridge: bool 
         bridge = compile_bridge(Path(workdir)) if status_bridge else None
         for spec in specs:
             fmu = build_pythonfmu(spec, out, STATE_OPTIONS)
+            add_units_to_fmu(fmu)
             if bridge is not None:
                 install_bridge(fmu, spec.identifier, bridge)
             built.append(fmu)

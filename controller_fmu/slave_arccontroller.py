@@ -30,6 +30,9 @@ OUTPUT_TEXT = {
     "z_e": "depth error z_e, eq (7) [m]", "e_u": "surge speed error, eq (10) [m/s]",
     "e_r": "yaw-rate error, eq (11) [rad/s]", "e_w": "heave speed error, eq (12) [m/s]",
 }
+REFERENCE_UNITS = {"": "m", "d": "m/s", "dd": "m/s2", "ddd": "m/s3"}
+INPUT_TEXT |= {name: f"reference {name} [{REFERENCE_UNITS[name[:-3]]}]"
+               for name in REFERENCE_INPUTS}
 INPUTS = STATE_INPUTS + REFERENCE_INPUTS
 
 
@@ -49,7 +52,7 @@ class ARCController(Fmi2Slave):
             else:
                 self.add_parameter(f.name, value, description(f.name))
         for name in INPUTS:
-            self.add_input(name, 0.0, INPUT_TEXT.get(name, f"reference {name}"))
+            self.add_input(name, 0.0, INPUT_TEXT[name])
         self.core = ARCCore(default)
         for name in OUTPUTS:
             theta = name.removesuffix("_hat")

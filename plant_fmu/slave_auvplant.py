@@ -20,7 +20,7 @@ INPUTS = {
     "ext_w": "external heave force, body frame [N]",
 }
 STATE_DESCRIPTIONS = {
-    "x": "north position [m]", "y": "east position [m]", "z": "depth, positive down [m]",
+    "x": "world x position [m]", "y": "world y position [m]", "z": "depth, positive down [m]",
     "psi": "heading [rad], not wrapped", "u": "surge velocity [m/s]", "v": "sway velocity [m/s]",
     "r": "yaw rate [rad/s]", "w": "heave velocity [m/s]",
 }
@@ -65,8 +65,8 @@ class AUVPlant(Fmi2Slave):
             self.add_input(name, 0.0, text)
         for name in STATE_NAMES:
             self.add_output(name, 0.0, STATE_DESCRIPTIONS[name])
-        for name in ACCELERATIONS:
-            self.add_output(name, 0.0, f"{name[0]} acceleration at the end of the step")
+        for name, unit in zip(ACCELERATIONS, ("m/s2", "m/s2", "rad/s2", "m/s2")):
+            self.add_output(name, 0.0, f"d{name[0]}/dt at the end of the step [{unit}]")
         self.model = None
         self._start_time = 0.0
 
