@@ -51,6 +51,11 @@ FMUS = (
 STATE_OPTIONS = ("--handle-state", "--serialize-state")
 
 
+#: FMUs written in C against the FMI 2.0 headers: folder with modelDescription.xml and
+#: sources/, compiled with fmpy.build.build_platform_binary when a compiler is present.
+C_FMUS = {"AUVPlantC": ROOT / "plant_fmu" / "c"}
+
+
 class BuildError(RuntimeError):
     """An FMU could not be built."""
 
@@ -104,11 +109,44 @@ def install_bridge(fmu: Path, identifier: str, bridge: Path) -> None:
     temporary.replace(fmu)
 
 
-def build_all(out: Path, specs: tuple[FmuSpec, ...] = FMUS, status_bridge: bool = True
-              ) -> list[Path]:
+def have_c_toolchain() -> bool:
+    """True if a C compiler and cmake are on the PATH."""
+    return shutil.which("cmake") is not None and (shutil.which("cc") or shutil.which("gcc"))
+
+
+def build_c_fmu(identifier: str, source: Path, out: Path) -> Path:
+    """Compile the C FMU in ``source`` (modelDescription.xml, sources/) into
+    ``out/<identifier>.fmu`` with fmpy's CMake project, linking libm."""
+    from fmpy.build import build_platform_binary
+
+    with tempfile.TemporaryDirectory(prefix=f"auv_fmi_{identifier}_") as workdir:
+        unzipped = Path(workdir) / "fmu"
+        shutil.copytree(source, unzipped)
+        build = Path(workdir) / "build"
+        build.mkdir()
+        try:
+            build_platform_binary(unzipped, build_dir=build, cmake_options={
+                "CMAKE_C_STANDARD_LIBRARIES:STRING": "-lm"})
+        except Exception as error:
+            raise BuildError(f"cannot compile {source}: {error}") from None
+        out.mkdir(parents=True, exist_ok=True)
+        fmu = out / f"{identifier}.fmu"
+        with zipfile.ZipFile(fmu, "w", zipfile.ZIP_DEFLATED) as archive:
+            for path in sorted(unzipped.rglob("*")):
+                if path.is_file():
+                    archive.write(path, path.relative_to(unzipped).as_posix())
+    return fmu
+
+
+def build_all(out: Path, specs: tuple[FmuSpec, ...] = FMUS, status_bridge: bool = True,
+              c_fmus: dict[str, Path] | None = None) -> list[Path]:
     """Build every FMU in ``specs`` into ``out``, with the status bridge where it can be
-    compiled (unless ``status_bridge`` is False); return their paths."""
+    compiled (unless ``status_bridge`` is False), and the C FMUs (default: all of
+    C_FMUS when ``specs`` is the project's own list) where a C toolchain is present;
+    return their paths."""
     built = []
+    if c_fmus is None:
+        c_fmus = C_FMUS if specs is FMUS else {}
     with tempfile.TemporaryDirectory(prefix="auv_fmi_build_") as workdir:
         bridge = compile_bridge(Path(workdir)) if status_bridge else None
         for spec in specs:
@@ -117,4 +155,9 @@ def build_all(out: Path, specs: tuple[FmuSpec, ...] = FMUS, status_bridge: bool 
             if bridge is not None:
                 install_bridge(fmu, spec.identifier, bridge)
             built.append(fmu)
+    if c_fmus and not have_c_toolchain():
+        log.warning("no C compiler or cmake: %s not built", ", ".join(c_fmus))
+        return built
+    for identifier, source in c_fmus.items():
+        built.append(build_c_fmu(identifier, source, out))
     return built

@@ -1,0 +1,40 @@
+"""The paper's system in ecos, a native co-simulation engine in a separate process: our
+pythonfmu FMUs (controller included) in a host that is not Python."""
+
+from __future__ import annotations
+
+import importlib.util
+import sys
+
+import numpy as np
+import pytest
+
+from auv_fmi.metrics import tracking_metrics
+from auv_fmi.pack import pack
+from master import simulate
+
+if importlib.util.find_spec("ecospy") is None:  # a test dependency: make test installs it
+    pytest.skip("ecospy is not installed", allow_module_level=True)
+if not sys.platform.startswith("linux"):
+    pytest.skip("the recipe is for Linux (LD_PRELOAD)", allow_module_level=True)
+
+
+def test_ecos_tracks_like_our_master(paper_ssd, tmp_path, record_property):
+    from auv_fmi.ecos_runner import run_ecos
+
+    archive = pack(paper_ssd, tmp_path / "paper.ssp")
+    theirs = run_ecos(archive, 300.0, 0.01)
+    ours = simulate(paper_ssd, algorithm="jacobi")
+    assert len(theirs["time"]) == len(ours.time) == 30001
+    m_theirs, m_ours = tracking_metrics(theirs), tracking_metrics(ours)
+    for key in ("horizontal_max", "horizontal_rms", "depth_max"):
+        record_property(f"ecos_{key}", m_theirs[key])
+    print(f"\necos: max {m_theirs['horizontal_max']:.5f} m, RMS "
+          f"{m_theirs['horizontal_rms']:.5f} m, depth {m_theirs['depth_max']:.6f} m; ours "
+          f"(Jacobi): {m_ours['horizontal_max']:.5f}, {m_ours['horizontal_rms']:.5f}, "
+          f"{m_ours['depth_max']:.6f}")
+    assert m_theirs["horizontal_max"] <= 0.01 and m_theirs["depth_max"] <= 0.001
+    assert abs(m_theirs["horizontal_max"] - m_ours["horizontal_max"]) <= 1e-4
+    assert abs(m_theirs["horizontal_rms"] - m_ours["horizontal_rms"]) <= 1e-4
+    late = ours.time >= 60.0
+    assert np.abs(theirs["plant.x"][late] - ours["plant.x"][late]).max() <= 1e-3
