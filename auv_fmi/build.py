@@ -44,6 +44,8 @@ FMUS = (
             (ROOT / "reference_fmu", COMMON)),
     FmuSpec("ARCController", ROOT / "controller_fmu" / "slave_arccontroller.py",
             (ROOT / "controller_fmu", COMMON)),
+    FmuSpec("LOSPIDController", ROOT / "lospid_fmu" / "slave_lospidcontroller.py",
+            (ROOT / "lospid_fmu", ROOT / "controller_fmu", COMMON)),
 )
 
 

@@ -1,4 +1,4 @@
-"""Command line: ``auv-fmi build | run | report | plot | ablation | plant-demo``."""
+"""Command line: ``auv-fmi build | run | report | plot | pack | ablation | plant-demo``."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ import time
 from pathlib import Path
 
 AUV_COLUMNS = ("plant.x", "plant.y", "plant.z", "reference.x_d", "reference.y_d",
-               "reference.z_d", "controller.tau_u", "controller.W_hat")
+               "reference.z_d", "controller.tau_u", "controller.tau_r", "controller.tau_w")
 
 
 def parse_assignment(text: str) -> tuple[str, float | bool]:
@@ -169,7 +169,7 @@ def _report(out: Path) -> int:
         metrics["true_W_plus_sigma_w"] = truth["W"] + truth["sigma_w"]
     write_metrics(out / "metrics.json", metrics)
     print(summary(metrics))
-    if "true_W_plus_sigma_w" in metrics:
+    if "true_W_plus_sigma_w" in metrics and "mean_W_plus_sigma_w_hat" in metrics:
         print(f"true values: sigma_u {truth['sigma_u']:g} N, sigma_v {truth['sigma_v']:g} N, "
               f"W + sigma_w {metrics['true_W_plus_sigma_w']:g} N")
     if math.isnan(metrics["horizontal_max"]):
@@ -188,6 +188,17 @@ def _plot(args: argparse.Namespace) -> int:
         return _fail("plot", error, 2)
     for path in plot_all(results, truth, out):
         print(f"wrote {path}")
+    return 0
+
+
+def _pack(args: argparse.Namespace) -> int:
+    from auv_fmi.pack import pack
+    from master.errors import MasterError
+
+    try:
+        print(f"wrote {pack(Path(args.system), Path(args.out))}")
+    except (MasterError, FileNotFoundError, ValueError) as error:
+        return _fail("pack", error)
     return 0
 
 
@@ -253,6 +264,11 @@ def parser() -> argparse.ArgumentParser:
     plot = commands.add_parser("plot", help="the paper's figures of a run, as PNG")
     plot.add_argument("dir")
     plot.set_defaults(run=_plot)
+
+    pack = commands.add_parser("pack", help="pack a .ssd and its FMUs into one .ssp archive")
+    pack.add_argument("system")
+    pack.add_argument("--out", required=True, help="the .ssp file to write")
+    pack.set_defaults(run=_pack)
 
     ablation = commands.add_parser("ablation", help="the controller's ablation table")
     ablation.add_argument("--workers", type=int, default=2)

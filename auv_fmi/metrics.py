@@ -41,7 +41,9 @@ def tracking_metrics(results: dict[str, np.ndarray], start: float = 60.0,
         tau = np.abs(results[f"controller.tau_{axis}"])
         m[f"peak_tau_{axis}"] = float(tau.max())
         m[f"peak_tau_{axis}_after"] = float(tau[late].max()) if late.any() else nan
-    for name in ("m_u", "m_v", "m_r", "m_w", "W", "sigma_u", "sigma_v", "sigma_r", "sigma_w"):
-        m[f"mean_{name}_hat"] = float(results[f"controller.{name}_hat"][last].mean())
-    m["mean_W_plus_sigma_w_hat"] = m["mean_W_hat"] + m["mean_sigma_w_hat"]
+    names = ("m_u", "m_v", "m_r", "m_w", "W", "sigma_u", "sigma_v", "sigma_r", "sigma_w")
+    if all(f"controller.{name}_hat" in results for name in names):  # an adaptive controller
+        for name in names:
+            m[f"mean_{name}_hat"] = float(results[f"controller.{name}_hat"][last].mean())
+        m["mean_W_plus_sigma_w_hat"] = m["mean_W_hat"] + m["mean_sigma_w_hat"]
     return m

@@ -52,6 +52,9 @@ def plot_all(results, truth: dict[str, float], out: Path) -> list[Path]:
     panels[-1].set_xlabel("time [s]")
     written.append(_save(figure, out / "fig3_errors.png"))
 
+    if "controller.W_hat" not in results:  # not an adaptive controller: no Fig. 4
+        written.append(_thrusts(results, t, out))
+        return written
     figure, panels = plt.subplots(2, 2, figsize=(9, 6), sharex=True)
     items = [("W + sigma_w", results["controller.W_hat"] + results["controller.sigma_w_hat"],
               truth.get("W", float("nan")) + truth.get("sigma_w", float("nan"))),
@@ -68,12 +71,15 @@ def plot_all(results, truth: dict[str, float], out: Path) -> list[Path]:
         axes.set_xlabel("time [s]")
     figure.suptitle("Fig. 4: buoyancy and disturbance estimates [N]")
     written.append(_save(figure, out / "fig4_estimates.png"))
+    written.append(_thrusts(results, t, out))
+    return written
 
+
+def _thrusts(results, t, out: Path) -> Path:
     figure, panels = plt.subplots(3, 1, figsize=(8, 6), sharex=True)
     for axes, name, unit in zip(panels, ("tau_u", "tau_r", "tau_w"), ("N", "N m", "N")):
         axes.plot(t, results[f"controller.{name}"], color="blue")
         axes.set_ylabel(f"{name} [{unit}]")
     panels[0].set_title("Thrusts")
     panels[-1].set_xlabel("time [s]")
-    written.append(_save(figure, out / "thrusts.png"))
-    return written
+    return _save(figure, out / "thrusts.png")

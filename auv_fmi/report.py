@@ -18,16 +18,19 @@ def write_metrics(path: Path, metrics: dict[str, float]) -> Path:
 def summary(m: dict[str, float], start: float = 60.0) -> str:
     """Human-readable tracking summary, several lines."""
     settle = "never" if math.isnan(m["settle_time"]) else f"{m['settle_time']:.1f} s"
-    return "\n".join([
+    lines = [
         f"horizontal error over [{start:g}, T] s: max {m['horizontal_max']:.4f} m, "
         f"RMS {m['horizontal_rms']:.4f} m; |z error| max {m['depth_max']:.5f} m",
         f"horizontal error below 0.01 m from: {settle}",
         f"peak thrust tau_u / tau_r / tau_w: {m['peak_tau_u']:.0f} N / {m['peak_tau_r']:.0f} "
         f"N m / {m['peak_tau_w']:.0f} N (after {start:g} s: {m['peak_tau_u_after']:.1f} / "
         f"{m['peak_tau_r_after']:.1f} / {m['peak_tau_w_after']:.1f})",
+    ]
+    if "mean_W_plus_sigma_w_hat" in m:
+        lines.append(
         "mean estimates over the last 100 s: "
         f"sigma_u {m['mean_sigma_u_hat']:.3f} N, sigma_v {m['mean_sigma_v_hat']:.3f} N, "
         f"sigma_r {m['mean_sigma_r_hat']:.3f} N m, W + sigma_w "
         f"{m['mean_W_plus_sigma_w_hat']:.3f} N; masses m_u {m['mean_m_u_hat']:.1f}, "
-        f"m_v {m['mean_m_v_hat']:.1f}, m_r {m['mean_m_r_hat']:.1f}, m_w {m['mean_m_w_hat']:.1f}",
-    ])
+        f"m_v {m['mean_m_v_hat']:.1f}, m_r {m['mean_m_r_hat']:.1f}, m_w {m['mean_m_w_hat']:.1f}")
+    return "\n".join(lines)
