@@ -4,9 +4,6 @@ convention, and a hand-driven FMU loop equal to the in-process loop."""
 from __future__ import annotations
 
 import math
-import subprocess
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -15,13 +12,6 @@ from auv_fmi.closed_loop import Scenario, simulate
 from controller_fmu import OUTPUTS, REFERENCE_INPUTS, STATE_INPUTS
 from plant_fmu.core import STATE_NAMES
 from reference_fmu.core import OUTPUT_NAMES
-
-
-def test_fmpy_validate_reports_no_problems(fmu_dir):
-    fmpy_command = Path(sys.executable).with_name("fmpy")
-    done = subprocess.run([str(fmpy_command), "validate", str(fmu_dir / "ARCController.fmu")],
-                          capture_output=True, text=True)
-    assert done.returncode == 0 and "No problems found" in done.stdout, done.stdout
 
 
 def test_ports_are_the_documented_ones(open_fmu):

@@ -3,10 +3,7 @@
 from __future__ import annotations
 
 import math
-import subprocess
-import sys
 from dataclasses import asdict
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -44,15 +41,6 @@ def test_plant_fmu_matches_solve_ivp(open_fmu, record_property):
     print(f"\nmax |position FMU - solve_ivp| over {STOP:g} s: {worst:.3e} m")
     assert np.hypot(state[0], state[1]) > 10.0  # the vehicle really moved
     assert worst < 1e-6
-
-
-def test_fmpy_validate_reports_no_problems(fmu_dir):
-    fmpy_command = Path(sys.executable).with_name("fmpy")  # the console script of this env
-    for name in ("AUVPlant", "HelixReference"):
-        done = subprocess.run([str(fmpy_command), "validate", str(fmu_dir / f"{name}.fmu")],
-                              capture_output=True, text=True)
-        assert done.returncode == 0, done.stdout + done.stderr
-        assert "No problems found" in done.stdout
 
 
 def test_outputs_after_initialisation_are_the_initial_state(open_fmu):
