@@ -31,11 +31,17 @@ BRIDGE_INNER = "pythonfmu-export.so"  # must match INNER_NAME in status_bridge.c
 
 @dataclass(frozen=True)
 class FmuSpec:
-    """One FMU of the project: its model identifier, slave script and packages it needs."""
+    """One FMU of the project: its model identifier, slave script and packages it needs.
+
+    ``guarded``: the slave derives from fmu_common.slave.GuardedSlave, which answers the
+    status bridge's query; only then is the bridge installed (a plain pythonfmu slave
+    would raise on the hidden value reference, which pythonfmu turns into fmi2Fatal).
+    """
 
     identifier: str
     script: Path
     packages: tuple[Path, ...]
+    guarded: bool = True
 
 
 FMUS = (
@@ -154,7 +160,7 @@ def build_all(out: Path, specs: tuple[FmuSpec, ...] = FMUS, status_bridge: bool 
         for spec in specs:
             fmu = build_pythonfmu(spec, out, STATE_OPTIONS)
             add_units_to_fmu(fmu)
-            if bridge is not None:
+            if bridge is not None and spec.guarded:
                 install_bridge(fmu, spec.identifier, bridge)
             built.append(fmu)
     if c_fmus and not have_c_toolchain():

@@ -78,7 +78,7 @@ def _write_run_info(out: Path, info: dict) -> None:
 def _run(args: argparse.Namespace) -> int:
     from auv_fmi.progress import ProgressBar
     from master import simulate
-    from master.errors import MasterError
+    from master.errors import Interrupted, MasterError, SimulationError
 
     out = Path(args.out)
     if args.in_process:
@@ -116,10 +116,22 @@ def _run(args: argparse.Namespace) -> int:
                            output_interval=args.output_interval,
                            results_file=out / "results.csv", keep=False,
                            progress=progress if sys.stderr.isatty() else None)
+    except Interrupted as error:
+        if bar is not None:
+            bar.close()
+        print(f"auv-fmi run: {error}; the results up to there are in {out / 'results.csv'}",
+              file=sys.stderr)
+        return 130
     except MasterError as error:
         if bar is not None:
             bar.close()
-        return _fail("run", error)
+        kept = ""
+        csv = out / "results.csv"
+        if isinstance(error, SimulationError) and csv.is_file():
+            with csv.open() as f:
+                rows = sum(1 for _ in f) - 1
+            kept = f" ({rows} rows recorded before the error are in {csv})"
+        return _fail("run", MasterError(f"{error.args[0]}{kept}"))
     if bar is not None:
         bar.close()
     info = results.info

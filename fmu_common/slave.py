@@ -88,8 +88,9 @@ class GuardedSlave(Fmi2Slave):
         """Validate parameters and prepare the model; raise ParameterError if invalid."""
 
     @abstractmethod
-    def step(self, t: float, h: float) -> None:
-        """Advance the model from ``t`` to ``t + h``; raise InputError on a bad input."""
+    def step(self, t: float, h: float) -> bool | None:
+        """Advance the model from ``t`` to ``t + h``; raise InputError on a bad input.
+        Return False (after logging why) to discard the step: fmi2Discard."""
 
     # -- FMI callbacks --
     def exit_initialization_mode(self):
@@ -126,10 +127,43 @@ class GuardedSlave(Fmi2Slave):
             self.fail(f"{self.modelName} '{self.instance_name}': restoring the state failed "
                       f"with {type(error).__name__}: {error}")
 
+    # -- variable access: a wrong value reference or type from the host must not become
+    # fmi2Fatal either. The call is answered (NaN / 0 / False / "" for a read), the error
+    # is logged and the instance enters the error state, so the next fmi2DoStep reports
+    # fmi2Error with that message.
     def get_integer(self, vrs):
         if len(vrs) == 1 and vrs[0] == STATUS_VR:
             return [int(self._status)]
-        return super().get_integer(vrs)
+        return self._access("fmi2GetInteger", super().get_integer, [0] * len(vrs), vrs)
+
+    def get_real(self, vrs):
+        return self._access("fmi2GetReal", super().get_real, [float("nan")] * len(vrs), vrs)
+
+    def get_boolean(self, vrs):
+        return self._access("fmi2GetBoolean", super().get_boolean, [False] * len(vrs), vrs)
+
+    def get_string(self, vrs):
+        return self._access("fmi2GetString", super().get_string, [""] * len(vrs), vrs)
+
+    def set_integer(self, vrs, values):
+        self._access("fmi2SetInteger", super().set_integer, None, vrs, values)
+
+    def set_real(self, vrs, values):
+        self._access("fmi2SetReal", super().set_real, None, vrs, values)
+
+    def set_boolean(self, vrs, values):
+        self._access("fmi2SetBoolean", super().set_boolean, None, vrs, values)
+
+    def set_string(self, vrs, values):
+        self._access("fmi2SetString", super().set_string, None, vrs, values)
+
+    def _access(self, what: str, function, fallback, *args):
+        try:
+            return function(*args)
+        except Exception as error:
+            self.fail(f"{self.modelName} '{self.instance_name}': {what} failed with "
+                      f"{type(error).__name__}: {error}")
+            return fallback
 
     def fail(self, message: str) -> None:
         """Log ``message`` with status fmi2Error and put the instance in the error state."""
@@ -138,7 +172,8 @@ class GuardedSlave(Fmi2Slave):
 
     def _guard(self, what: str, function, *args) -> bool:
         try:
-            function(*args)
+            if function(*args) is False:
+                return False
         except (ParameterError, InputError) as error:
             self.fail(f"{self.modelName} '{self.instance_name}': {what} failed: {error}")
         except Exception as error:  # any other exception would become fmi2Fatal

@@ -21,3 +21,11 @@ class SimulationError(MasterError):
         super().__init__(message)
         self.component = component
         self.time = time
+
+
+class Interrupted(MasterError):  # noqa: N818 - not an error: the user stopped the run
+    """The run was stopped by SIGINT (Ctrl-C) between two steps."""
+
+    def __init__(self, message: str, time: float):
+        super().__init__(message)
+        self.time = time

@@ -3,10 +3,16 @@
 fmpy's default callbacks print to stdout. Here every message goes to the logger
 ``master.fmu.<instance name>`` at the level that matches its fmi2Status, and the last
 messages of each instance are kept so that an error report can quote the FMU's own words.
+
+fmpy formats the variadic arguments of a log call in a native proxy that keeps a single,
+process-wide pointer to the Python callback, so one shared callback is used for every
+instance and the messages are told apart by ``componentEnvironment``, which each instance
+gets as a unique number.
 """
 
 from __future__ import annotations
 
+import itertools
 import logging
 from collections import deque
 from ctypes import byref
@@ -25,6 +31,25 @@ LEVELS = {0: logging.INFO, 1: logging.WARNING, 2: logging.WARNING, 3: logging.ER
           4: logging.CRITICAL, 5: logging.INFO}
 STATUS_NAMES = ("ok", "warning", "discard", "error", "fatal", "pending")
 
+_LOGS: dict[int, FmuLog] = {}
+_IDS = itertools.count(1)
+
+
+def _dispatch(environment, instance_name, status, category, message) -> None:
+    log = _LOGS.get(environment or 0)
+    text = message.decode("utf-8", "replace") if message else ""
+    if log is None:  # an instance we no longer track: still show the message
+        name = instance_name.decode("utf-8", "replace") if instance_name else "?"
+        logging.getLogger(f"master.fmu.{name}").log(LEVELS.get(status, logging.ERROR),
+                                                     "[%s] %s", name, text)
+        return
+    log.receive(status, text)
+
+
+_CALLBACK = fmi2CallbackLoggerTYPE(_dispatch)  # one for all instances, kept alive here
+_ALLOCATE = fmi2CallbackAllocateMemoryTYPE(_calloc)
+_FREE = fmi2CallbackFreeMemoryTYPE(_free)
+
 
 class FmuLog:
     """Callbacks for one FMU instance, plus the recent messages it logged."""
@@ -33,19 +58,23 @@ class FmuLog:
         self.instance_name = instance_name
         self.messages: deque[tuple[int, str]] = deque(maxlen=keep)
         self.logger = logging.getLogger(f"master.fmu.{instance_name}")
+        self.id = next(_IDS)
+        _LOGS[self.id] = self
         self.callbacks = fmi2CallbackFunctions()
-        # keep references to the ctypes function objects: they must outlive the instance
-        self._log_function = fmi2CallbackLoggerTYPE(self._log)
-        self.callbacks.logger = self._log_function
-        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(_calloc)
-        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(_free)
+        self.callbacks.logger = _CALLBACK
+        self.callbacks.allocateMemory = _ALLOCATE
+        self.callbacks.freeMemory = _FREE
+        self.callbacks.componentEnvironment = self.id
         addLoggerProxy(byref(self.callbacks))
 
-    def _log(self, environment, instance_name, status, category, message) -> None:
-        text = message.decode("utf-8", "replace") if message else ""
+    def receive(self, status: int, text: str) -> None:
         self.messages.append((status, text))
         self.logger.log(LEVELS.get(status, logging.ERROR), "[%s] %s", self.instance_name, text)
 
     def errors(self) -> list[str]:
         """Messages logged with status warning or worse, oldest first."""
         return [text for status, text in self.messages if status >= 1]
+
+    def close(self) -> None:
+        """Stop routing this instance's messages here (after fmi2FreeInstance)."""
+        _LOGS.pop(self.id, None)

@@ -5,14 +5,16 @@ from __future__ import annotations
 
 import math
 import shutil
+import signal
 import tempfile
+import threading
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
 from fmpy import extract
 
-from master.errors import ConfigurationError, SimulationError, SystemFileError
+from master.errors import ConfigurationError, Interrupted, SimulationError, SystemFileError
 from master.ordering import check_order, gauss_seidel_order
 from master.recorder import Recorder, Results
 from master.slaves import Slave, ValueBuffer
@@ -84,6 +86,32 @@ def make_settings(system: SystemDescription, start_time: float | None, stop_time
     return Settings(start, stop, h, steps, algorithm, every)
 
 
+class StopOnInterrupt:
+    """While active (main thread only), SIGINT asks ``simulation`` to stop after the
+    current macro step instead of raising KeyboardInterrupt wherever Python happens to be,
+    which may be inside a pythonfmu slave, where it would kill the instance. A second
+    SIGINT raises KeyboardInterrupt as usual."""
+
+    def __init__(self, simulation: Simulation):
+        self.simulation = simulation
+        self.previous = None
+
+    def __enter__(self):
+        if threading.current_thread() is threading.main_thread():
+            self.previous = signal.signal(signal.SIGINT, self._handle)
+        return self
+
+    def _handle(self, signum, frame):
+        if self.simulation.stop_requested:
+            raise KeyboardInterrupt
+        self.simulation.stop_requested = True
+
+    def __exit__(self, *exc):
+        if self.previous is not None:
+            signal.signal(signal.SIGINT, self.previous)
+        return False
+
+
 class Simulation:
     """One run of a checked system in ``workdir`` (FMUs are unpacked there).
 
@@ -95,6 +123,7 @@ class Simulation:
                  record: list[Endpoint], workdir: Path):
         self.checked, self.settings, self.order = checked, settings, order
         self.system = checked.system
+        self.stop_requested = False  # set by SIGINT; checked between macro steps
         self.slaves: dict[str, Slave] = {}
         for name, component in self.system.components.items():
             unzipped = extract(str(component.fmu), unzipdir=str(workdir / name))
@@ -224,6 +253,9 @@ class Simulation:
                 recorder.record(t_next, self._row())
             if progress is not None:
                 progress(t_next)
+            if self.stop_requested:
+                raise Interrupted(f"interrupted at t = {t_next:.6g} s, after {k + 1} of "
+                                  f"{s.steps} steps", t_next)
 
     def save_states(self) -> dict:
         """fmi2GetFMUstate of every instance (the master's own state is the outputs it
@@ -312,7 +344,7 @@ def simulate(system: str | Path, stop_time: float | None = None, step: float | N
                 raise SystemFileError(f"parameter {key!r}: no component {component!r} in "
                                       f"{description.source} (use component.variable)")
             description.components[component].parameters[variable] = check_parameter(
-                checked, Endpoint(component, variable), value, "parameter")
+                checked, Endpoint(component, variable), value, "run parameters")
         if order is None:
             order = description.order
         run_order = check_order(description, list(order)) if order else \
@@ -325,7 +357,8 @@ def simulate(system: str | Path, stop_time: float | None = None, step: float | N
         simulation = None
         try:
             simulation = Simulation(checked, settings, run_order, endpoints, workdir)
-            simulation.run(recorder, progress)
+            with StopOnInterrupt(simulation):
+                simulation.run(recorder, progress)
         finally:
             recorder.close()
             if simulation is not None:

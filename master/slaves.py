@@ -21,6 +21,15 @@ C_TYPES = {"Real": fmi2Real, "Integer": fmi2Integer, "Enumeration": fmi2Integer,
            "Boolean": fmi2Boolean}
 
 
+def _gist(message: str) -> str:
+    """First line of an FMU message, plus its last line if it has several (the exception
+    at the end of a traceback, or the repr that pythonfmu puts after a fatal error)."""
+    lines = [line.strip() for line in message.strip().splitlines() if line.strip()]
+    if len(lines) == 1 or lines[-1] in lines[0]:
+        return lines[0]
+    return f"{lines[0]}: {lines[-1]}"
+
+
 class Slave:
     """An FMU instance with its log, its liveness and typed get/set by name."""
 
@@ -46,7 +55,7 @@ class Slave:
             if status >= 4:
                 self.alive = False
             at = f" at t = {time:.6g} s" if time is not None else ""
-            messages = self.log.errors()
+            messages = [_gist(m) for m in self.log.errors() if m.strip()]
             detail = ("; the FMU said: " + " | ".join(messages[-3:])) if messages else ""
             label = STATUS_NAMES[status] if 0 <= status < len(STATUS_NAMES) else status
             raise SimulationError(f"component {self.name}: {what} failed{at} with "

@@ -37,6 +37,14 @@ def _parser() -> etree.XMLParser:
 def parse_xml(path: Path, schema: str | None = None) -> etree._Element:
     """Parse ``path`` safely; reject DTDs; validate against an SSP schema of fmpy."""
     try:
+        with open(path, "rb") as f:
+            head = f.read(1 << 20)
+    except OSError as error:
+        raise SystemFileError(f"{path}: cannot read: {error}") from None
+    if b"<!DOCTYPE" in head.upper():  # before parsing: no DTD, no entity of any kind
+        raise SystemFileError(f"{path}: a DOCTYPE (DTD, entity declarations) is not allowed "
+                              "in SSP files")
+    try:
         tree = etree.parse(str(path), _parser())
     except OSError as error:
         raise SystemFileError(f"{path}: cannot read: {error}") from None

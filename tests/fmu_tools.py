@@ -69,4 +69,5 @@ class Instance:
             self.slave.terminate()
             self.slave.freeInstance()
             self.alive = False
+        self.log.close()
         shutil.rmtree(self.unzipped, ignore_errors=True)

@@ -1,0 +1,29 @@
+"""Test FMU whose step goes wrong at ``fail_at`` in the way ``mode`` says:
+1 an output becomes NaN, 2 a Python exception (guarded: fmi2Error), 3 a discarded step."""
+
+from pythonfmu.enums import Fmi2Status
+
+from fmu_common.slave import GuardedSlave as Fmi2Slave  # pythonfmu finds "(Fmi2Slave):"
+
+
+class Faults(Fmi2Slave):
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        self.add_parameter("mode", 0.0, "0 fine, 1 NaN output, 2 exception, 3 discard")
+        self.add_parameter("fail_at", 1e9, "time of the fault [s]")
+        self.add_input("u", 0.0, "ignored input")
+        self.add_output("y", 0.0, "time at the end of the step [s]")
+
+    def step(self, t, h):
+        if t >= self.fail_at - 1e-12:
+            if self.mode == 1:
+                self.y = float("nan")
+                return None
+            if self.mode == 2:
+                raise ZeroDivisionError("the model divided by zero")
+            if self.mode == 3:
+                self.log(f"step at t = {t:.6g} s discarded: the model cannot go on",
+                         Fmi2Status.discard)
+                return False
+        self.y = t + h
+        return None
