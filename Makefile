@@ -6,7 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test fmus lint clean
+.PHONY: demo test bench fmus lint clean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -25,6 +25,10 @@ demo: fmus
 test: fmus
 	$(BIN)/ruff check .
 	$(BIN)/python -m pytest
+
+# figures, not pass/fail: see docs/performance.md
+bench: fmus
+	$(BIN)/python benchmarks/bench.py
 
 lint: $(STAMP)
 	$(BIN)/ruff check .

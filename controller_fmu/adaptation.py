@@ -19,6 +19,7 @@ from __future__ import annotations
 import numpy as np
 
 N_THETA = 9
+_EYE4 = np.eye(4)
 
 
 def regression(lin_f: np.ndarray, lin: np.ndarray, held_f: np.ndarray, tau_f: float
@@ -80,7 +81,7 @@ class RLSEstimator:
         zeta = -(phi @ sigma_p) / n  # (29)
         self.frozen = not self._below_limit()
         if not self.frozen:  # (30): Gamma frozen when lambda_max > lambda_M
-            gain = np.linalg.solve((n / h) * np.eye(4) + info, G_phi.T)
+            gain = np.linalg.solve((n / h) * _EYE4 + info, G_phi.T)
             G = G - G_phi @ gain + (h * self.mu) * G
             self.Gamma = G = 0.5 * (G + G.T)  # keep it symmetric against round-off
         self.theta = project(self.theta, h * (G @ zeta), self.low, self.high)  # (31)

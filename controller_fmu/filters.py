@@ -49,8 +49,9 @@ class CommandFilter:
         self.value: float | None = None
         self.rate = 0.0
         self.alpha = 0.0  # input at the previous sample
-        self._h = math.nan
-        self._phi = (1.0, 0.0, 0.0, 1.0)
+        # exp(A h) by h: sample intervals t_k+1 - t_k take a few values that differ in the
+        # last bits, so a single-entry cache would miss every other step
+        self._phi: dict[float, tuple[float, ...]] = {}
 
     def update(self, alpha: float, h: float) -> tuple[float, float]:
         if self.value is None or h <= 0.0:
@@ -58,9 +59,12 @@ class CommandFilter:
                 self.value, self.rate = alpha, 0.0
             self.alpha = alpha
             return self.value, self.rate
-        if h != self._h:
-            self._h, self._phi = h, second_order_transition(self.omega, self.zeta, h)
-        p11, p12, p21, p22 = self._phi
+        phi = self._phi.get(h)
+        if phi is None:
+            if len(self._phi) > 64:
+                self._phi.clear()
+            phi = self._phi[h] = second_order_transition(self.omega, self.zeta, h)
+        p11, p12, p21, p22 = phi
         # the response to a ramp of slope s is the particular solution
         # x_p = [alpha(t) - 2 zeta s / omega, s] plus Phi times the initial deviation from it
         slope = (alpha - self.alpha) / h
@@ -92,8 +96,7 @@ class RegressionFilter:
         self.n_linear, self.n_held = n_linear, n_held
         self.linear: np.ndarray | None = None  # filtered continuous signals
         self.held: np.ndarray | None = None  # filtered held signals
-        self._h = math.nan
-        self._a = self._b = self._c = 0.0
+        self._weights: dict[float, tuple[float, float, float]] = {}  # by h, see CommandFilter
 
     def initialize(self, linear: np.ndarray, held: np.ndarray) -> None:
         """Start at rest: every filtered signal equal to its current value."""
@@ -103,11 +106,13 @@ class RegressionFilter:
                h: float) -> None:
         """Advance over an interval of length h: continuous signals went linearly from
         ``previous`` to ``current``; ``held`` signals were constant."""
-        if h != self._h:
+        weights = self._weights.get(h)
+        if weights is None:
+            if len(self._weights) > 64:
+                self._weights.clear()
             a = math.exp(-h / self.tau_f)
-            self._h, self._a = h, a
-            self._b = 1.0 - a  # weight of the value at the start of the interval
-            self._c = 1.0 - self.tau_f / h * (1.0 - a)  # weight of the ramp
-        a, b, c = self._a, self._b, self._c
+            # a: memory; 1 - a: the value at the start of the interval; c: the ramp
+            weights = self._weights[h] = (a, 1.0 - a, 1.0 - self.tau_f / h * (1.0 - a))
+        a, b, c = weights
         self.linear = a * self.linear + b * previous + c * (current - previous)
         self.held = a * self.held + b * held

@@ -116,20 +116,57 @@ class AUVPlantModel:
 
     def step(self, t: float, h: float, tau_u: float, tau_r: float, tau_w: float,
              ext: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)) -> State:
-        """Advance the state from t to t + h with inputs held constant; return the new state."""
+        """Advance the state from t to t + h with inputs held constant; return the new state.
+
+        The same arithmetic as :meth:`derivatives` and the classic RK4 combination, written
+        out on local floats: per call it is several times faster than building tuples, and
+        the result is bit-identical to the plain formulation (and to the C plant)."""
         n = max(1, math.ceil(h / self.h_max - 1e-9))
         dt = h / n
-        f = self.derivatives
-        y = self.state
+        p, d = self.vehicle, self.disturbance
+        m_u, m_v, m_r, m_w, W = p.m_u, p.m_v, p.m_r, p.m_w, p.W
+        k_u, k_uu, k_v, k_vv = p.k_u, p.k_uu, p.k_v, p.k_vv
+        k_r, k_rr, k_w, k_ww = p.k_r, p.k_rr, p.k_w, p.k_ww
+        s_u, s_v, s_r, s_w = d.sigma_u, d.sigma_v, d.sigma_r, d.sigma_w
+        dl_u, dl_v, dl_r, dl_w, omega = d.delta_u, d.delta_v, d.delta_r, d.delta_w, \
+            d.delta_omega
+        e_u, e_v, e_r, e_w = ext
+        cos, sin, fabs = math.cos, math.sin, abs
+
+        def f(ti, psi, u, v, r, w):
+            c, s = cos(psi), sin(psi)
+            wave = cos(omega * ti)
+            d_u = k_u + k_uu * fabs(u)
+            d_v = k_v + k_vv * fabs(v)
+            d_r = k_r + k_rr * fabs(r)
+            d_w = k_w + k_ww * fabs(w)
+            return (u * c - v * s, u * s + v * c, w, r,
+                    (m_v * v * r - d_u * u + tau_u + s_u * c + s_v * s + dl_u * wave + e_u)
+                    / m_u,
+                    (-m_u * u * r - d_v * v - s_u * s + s_v * c + dl_v * wave + e_v) / m_v,
+                    ((m_u - m_v) * u * v - d_r * r + tau_r + s_r + dl_r * wave + e_r) / m_r,
+                    (-d_w * w + W + tau_w + s_w + dl_w * wave + e_w) / m_w)
+
+        x, y, z, psi, u, v, r, w = self.state
+        half = 0.5 * dt
+        sixth = dt / 6.0
         for i in range(n):
             ti = t + i * dt
-            k1 = f(ti, y, tau_u, tau_r, tau_w, ext)
-            k2 = f(ti + 0.5 * dt, tuple(a + 0.5 * dt * b for a, b in zip(y, k1)),
-                   tau_u, tau_r, tau_w, ext)
-            k3 = f(ti + 0.5 * dt, tuple(a + 0.5 * dt * b for a, b in zip(y, k2)),
-                   tau_u, tau_r, tau_w, ext)
-            k4 = f(ti + dt, tuple(a + dt * b for a, b in zip(y, k3)), tau_u, tau_r, tau_w, ext)
-            y = tuple(a + dt / 6.0 * (b1 + 2.0 * b2 + 2.0 * b3 + b4)
-                      for a, b1, b2, b3, b4 in zip(y, k1, k2, k3, k4))
-        self.state = y
-        return y
+            a1, b1, c1, d1, e1, f1, g1, h1 = f(ti, psi, u, v, r, w)
+            tm = ti + half
+            a2, b2, c2, d2, e2, f2, g2, h2 = f(tm, psi + half * d1, u + half * e1,
+                                               v + half * f1, r + half * g1, w + half * h1)
+            a3, b3, c3, d3, e3, f3, g3, h3 = f(tm, psi + half * d2, u + half * e2,
+                                               v + half * f2, r + half * g2, w + half * h2)
+            a4, b4, c4, d4, e4, f4, g4, h4 = f(ti + dt, psi + dt * d3, u + dt * e3,
+                                               v + dt * f3, r + dt * g3, w + dt * h3)
+            x = x + sixth * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
+            y = y + sixth * (b1 + 2.0 * b2 + 2.0 * b3 + b4)
+            z = z + sixth * (c1 + 2.0 * c2 + 2.0 * c3 + c4)
+            psi = psi + sixth * (d1 + 2.0 * d2 + 2.0 * d3 + d4)
+            u = u + sixth * (e1 + 2.0 * e2 + 2.0 * e3 + e4)
+            v = v + sixth * (f1 + 2.0 * f2 + 2.0 * f3 + f4)
+            r = r + sixth * (g1 + 2.0 * g2 + 2.0 * g3 + g4)
+            w = w + sixth * (h1 + 2.0 * h2 + 2.0 * h3 + h4)
+        self.state = (x, y, z, psi, u, v, r, w)
+        return self.state

@@ -1,0 +1,167 @@
+"""Benchmark of the paper's system (make bench): our master (Gauss-Seidel, Jacobi),
+libcosim on the same FMUs, and the in-process loop of the pure cores; ratios, cost
+against the horizon, peak memory of a 3600 s run, and where the time goes.
+
+Prints figures only; nothing here is a pass/fail test (timings on a shared machine vary).
+Usage: python benchmarks/bench.py [--repeats 3] [--horizon 300] [--quick]
+libcosim runs in a process of its own (it loads its own copies of the FMUs' libraries;
+sharing a process with many other runs ended once in a glibc abort at exit).
+"""
+
+from __future__ import annotations
+
+import argparse
+import cProfile
+import os
+import platform
+import pstats
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "benchmarks"))
+SYSTEM = ROOT / "systems" / "paper.ssd"
+STEP = 0.01
+
+
+def timed(function) -> float:
+    began = time.perf_counter()
+    function()
+    return time.perf_counter() - began
+
+
+def master_run(algorithm: str, stop: float):
+    from master import simulate
+
+    def run():
+        with tempfile.TemporaryDirectory() as folder:
+            simulate(SYSTEM, stop_time=stop, algorithm=algorithm,
+                     results_file=Path(folder) / "results.csv", keep=False)
+    return run
+
+
+LIBCOSIM_CHILD = """
+import sys, time
+from auv_fmi.libcosim_runner import run_libcosim
+began = time.perf_counter()
+run_libcosim(sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), ["plant.x", "plant.y",
+                                                                     "plant.z"])
+print(time.perf_counter() - began)
+"""
+
+
+def libcosim_wall(stop: float) -> float:
+    """libcosim's wall time for the run, measured inside a process of its own: libcosim
+    loads its own copies of the FMUs' libraries, which this process then need not unload."""
+    done = subprocess.run([sys.executable, "-c", LIBCOSIM_CHILD, str(SYSTEM), repr(stop),
+                           repr(STEP)], capture_output=True, text=True, check=True)
+    return float(done.stdout.strip().splitlines()[-1])
+
+
+def in_process_run(stop: float):
+    from auv_fmi.closed_loop import Scenario, simulate
+
+    return lambda: simulate(Scenario(stop_time=stop, step=STEP))
+
+
+def median_time(make, repeats: int) -> float:
+    return statistics.median(timed(make) for _ in range(repeats))
+
+
+def median_libcosim(stop: float, repeats: int) -> float:
+    return statistics.median(libcosim_wall(stop) for _ in range(repeats))
+
+
+CATEGORIES = (
+    ("plant core", ("plant_fmu/core.py",)),
+    ("controller core", ("controller_fmu/core.py", "controller_fmu/adaptation.py",
+                         "controller_fmu/filters.py", "controller_fmu/guidance.py",
+                         "controller_fmu/parameters.py")),
+    ("reference core", ("reference_fmu/core.py",)),
+    ("FMU slave wrappers (pythonfmu, GuardedSlave, slaves)", (
+        "pythonfmu/fmi2slave.py", "fmu_common/slave.py", "slave_auvplant.py",
+        "slave_arccontroller.py", "slave_helixreference.py", "fmu_common/validate.py")),
+    ("fmpy FMI call wrappers", ("fmpy/fmi2.py", "fmpy/fmi1.py")),
+    ("master bookkeeping", ("master/",)),
+)
+
+
+def profile(stop: float) -> list[tuple[str, float, float]]:
+    """Seconds of own time per category for a Gauss-Seidel run (cProfile)."""
+    profiler = cProfile.Profile()
+    run = master_run("gauss-seidel", stop)
+    profiler.enable()
+    run()
+    profiler.disable()
+    stats = pstats.Stats(profiler)
+    totals = dict.fromkeys([name for name, _ in CATEGORIES] + ["numpy, math and builtins",
+                                                               "other"], 0.0)
+    for (filename, _, _), (_, _, own, _, _) in stats.stats.items():
+        for name, patterns in CATEGORIES:
+            if any(p in filename for p in patterns):
+                totals[name] += own
+                break
+        else:
+            key = "numpy, math and builtins" if filename == "~" or "numpy" in filename \
+                else "other"
+            totals[key] += own
+    total = sum(totals.values())
+    return [(name, seconds, 100 * seconds / total) for name, seconds in totals.items()]
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--horizon", type=float, default=300.0)
+    parser.add_argument("--quick", action="store_true", help="skip horizons and memory")
+    args = parser.parse_args()
+    steps = round(args.horizon / STEP)
+    print(f"machine: {platform.machine()}, {os.cpu_count()} cores, Python "
+          f"{platform.python_version()}, {platform.platform()}")
+    print(f"paper system, {args.horizon:g} s at {STEP} s = {steps} steps, median of "
+          f"{args.repeats} runs\n")
+    runs = {
+        "(a) our master, Gauss-Seidel": lambda: median_time(
+            master_run("gauss-seidel", args.horizon), args.repeats),
+        "(b) our master, Jacobi": lambda: median_time(master_run("jacobi", args.horizon),
+                                                      args.repeats),
+        "(c) libcosim (libcosimpy)": lambda: median_libcosim(args.horizon, args.repeats),
+        "(d) in-process, pure cores": lambda: median_time(in_process_run(args.horizon),
+                                                          args.repeats),
+    }
+    walls = {}
+    print(f"{'run':34s} {'wall [s]':>9s} {'us/step':>9s}")
+    for name, measure_wall in runs.items():
+        walls[name[:3]] = wall = measure_wall()
+        print(f"{name:34s} {wall:9.2f} {1e6 * wall / steps:9.1f}")
+    a, c, d = walls["(a)"], walls["(c)"], walls["(d)"]
+    print(f"\na/d = {a / d:.2f}   (target <= 1.5)")
+    print(f"c/a = {c / a:.2f}   (target >= 2, aim 3)")
+    if not args.quick:
+        print("\ncost against the horizon, (a) Gauss-Seidel:")
+        base = None
+        for horizon in (100.0, 300.0, 1000.0):
+            n = round(horizon / STEP)
+            per_step = 1e6 * median_time(master_run("gauss-seidel", horizon), args.repeats) / n
+            base = base or per_step
+            print(f"  {horizon:6g} s: {per_step:7.1f} us/step ({100 * (per_step / base - 1):+.1f} %"
+                  " against 100 s)")
+        from memory import measure
+
+        with tempfile.TemporaryDirectory() as folder:
+            r = measure(3600.0, Path(folder))
+        print(f"\npeak RSS of the 3600 s run: {r['peak_rss_mb']:.1f} MB (target <= 200 MB), "
+              f"NaN in results: {'yes' if r['nan'] else 'no'}")
+    print(f"\nwhere the time goes in (a), cProfile of a {min(args.horizon, 60.0):g} s run "
+          "(profiling inflates Python-heavy parts):")
+    for name, seconds, share in profile(min(args.horizon, 60.0)):
+        print(f"  {name:54s} {seconds:6.2f} s {share:5.1f} %")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
