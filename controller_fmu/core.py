@@ -30,6 +30,11 @@ from controller_fmu.parameters import THETA_NAMES, ARCParameters
 STATE_INPUTS = ("x", "y", "z", "psi", "u", "v", "r", "w")
 REFERENCE_INPUTS = ("x_d", "y_d", "z_d", "dx_d", "dy_d", "dz_d", "ddx_d", "ddy_d", "ddz_d",
                     "dddx_d", "dddy_d", "dddz_d")
+#: units of the controller's inputs, for their descriptions (and so modelDescription.xml)
+INPUT_UNITS = {"x": "m", "y": "m", "z": "m", "psi": "rad", "u": "m/s", "v": "m/s",
+               "r": "rad/s", "w": "m/s"}
+INPUT_UNITS |= {name: {"": "m", "d": "m/s", "dd": "m/s2", "ddd": "m/s3"}[name[:-3]]
+                for name in REFERENCE_INPUTS}
 ESTIMATE_OUTPUTS = tuple(f"{name}_hat" for name in THETA_NAMES)
 OUTPUTS = ("tau_u", "tau_r", "tau_w", *ESTIMATE_OUTPUTS, "stage", "rho_e", "gamma_e", "z_e",
            "e_u", "e_r", "e_w")

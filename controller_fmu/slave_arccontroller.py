@@ -9,7 +9,7 @@ of a controller that has not sampled yet: zero thrust, the initial estimates.
 
 from dataclasses import fields
 
-from controller_fmu.core import OUTPUTS, REFERENCE_INPUTS, STATE_INPUTS
+from controller_fmu.core import INPUT_UNITS, OUTPUTS, REFERENCE_INPUTS, STATE_INPUTS
 from controller_fmu.core import ARCController as ARCCore
 from controller_fmu.parameters import BOOLEAN_NAMES, THETA_UNITS, ARCParameters, description
 from fmu_common.slave import GuardedSlave as Fmi2Slave  # pythonfmu finds "(Fmi2Slave):"
@@ -30,9 +30,7 @@ OUTPUT_TEXT = {
     "z_e": "depth error z_e, eq (7) [m]", "e_u": "surge speed error, eq (10) [m/s]",
     "e_r": "yaw-rate error, eq (11) [rad/s]", "e_w": "heave speed error, eq (12) [m/s]",
 }
-REFERENCE_UNITS = {"": "m", "d": "m/s", "dd": "m/s2", "ddd": "m/s3"}
-INPUT_TEXT |= {name: f"reference {name} [{REFERENCE_UNITS[name[:-3]]}]"
-               for name in REFERENCE_INPUTS}
+INPUT_TEXT |= {name: f"reference {name} [{INPUT_UNITS[name]}]" for name in REFERENCE_INPUTS}
 INPUTS = STATE_INPUTS + REFERENCE_INPUTS
 
 

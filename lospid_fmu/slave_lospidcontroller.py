@@ -3,7 +3,7 @@ does not use are accepted and ignored), so that an SSP file swaps one for the ot
 
 from dataclasses import fields
 
-from controller_fmu.core import REFERENCE_INPUTS, STATE_INPUTS
+from controller_fmu.core import INPUT_UNITS, REFERENCE_INPUTS, STATE_INPUTS
 from fmu_common.slave import GuardedSlave as Fmi2Slave  # pythonfmu finds "(Fmi2Slave):"
 from fmu_common.validate import check_inputs
 from lospid_fmu.core import LOSPIDController as LOSPIDCore
@@ -14,9 +14,6 @@ UNITS = {"switch_distance": "m", "lookahead": "m", "k_at": "1/s", "u_max": "m/s"
          "kd_psi": "N m s/rad", "kp_z": "N/m", "ki_z": "N/m s", "kd_z": "N s/m",
          "integral_limit_u": "N", "integral_limit_psi": "N m", "integral_limit_z": "N",
          "tau_u_max": "N", "tau_r_max": "N m", "tau_w_max": "N"}
-STATE_UNITS = {"x": "m", "y": "m", "z": "m", "psi": "rad", "u": "m/s", "v": "m/s",
-               "r": "rad/s", "w": "m/s"}
-REFERENCE_UNITS = {"": "m", "d": "m/s", "dd": "m/s2", "ddd": "m/s3"}
 INPUTS = STATE_INPUTS + REFERENCE_INPUTS
 
 
@@ -32,9 +29,9 @@ class LOSPIDController(Fmi2Slave):
         for f in fields(LOSPIDParameters):
             self.add_parameter(f.name, getattr(default, f.name), f"{f.name} [{UNITS[f.name]}]")
         for name in STATE_INPUTS:
-            self.add_input(name, 0.0, f"plant {name} [{STATE_UNITS[name]}]")
+            self.add_input(name, 0.0, f"plant {name} [{INPUT_UNITS[name]}]")
         for name in REFERENCE_INPUTS:
-            self.add_input(name, 0.0, f"reference {name} [{REFERENCE_UNITS[name[:-3]]}]")
+            self.add_input(name, 0.0, f"reference {name} [{INPUT_UNITS[name]}]")
         for name, unit in (("tau_u", "N"), ("tau_r", "N m"), ("tau_w", "N")):
             self.add_output(name, 0.0, f"{name} after the limit [{unit}]")
         self.core = LOSPIDCore(default)
