@@ -6,6 +6,7 @@ import argparse
 import json
 import logging
 import math
+import os
 import sys
 import time
 from pathlib import Path
@@ -301,5 +302,27 @@ def main(argv: list[str] | None = None) -> int:
     return args.run(args)
 
 
+def entry() -> None:
+    """The ``auv-fmi`` console script: :func:`main`, then leave without Python's
+    interpreter teardown.
+
+    pythonfmu 0.7's binary tears down its own Python state from a library destructor and
+    a thread of its own when the process exits, which races with the interpreter's
+    finalisation: seen here as an intermittent glibc abort ("corrupted double-linked
+    list", exit 134) after a run had finished and written everything. Every file is
+    closed by then, so the process flushes its streams and exits with the command's
+    status directly."""
+    try:
+        code = main()
+    except SystemExit as exit_:  # argparse errors, --help
+        code = exit_.code if isinstance(exit_.code, int) else (0 if exit_.code is None else 2)
+    except KeyboardInterrupt:
+        code = 130
+    logging.shutdown()
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    entry()

@@ -47,3 +47,24 @@ def paper_ssd(fmu_dir, tmp_path_factory) -> Path:
     for name in ("paper.ssd", "bluerov2.ssv"):
         shutil.copy(ROOT / "systems" / name, folder / "systems" / name)
     return folder / "systems" / "paper.ssd"
+
+
+_exit_status = {"code": None}
+
+
+def pytest_sessionfinish(session, exitstatus):
+    _exit_status["code"] = int(exitstatus)
+
+
+def pytest_unconfigure(config):
+    """Leave without the interpreter teardown, after pytest has reported everything:
+    pythonfmu 0.7 tears down its Python state from a library destructor and a thread of
+    its own, which races with the interpreter's finalisation (an intermittent glibc abort
+    at exit; see auv_fmi.cli.entry). The exit status is pytest's own."""
+    import os
+    import sys
+
+    if _exit_status["code"] is not None and not hasattr(config, "workerinput"):
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(_exit_status["code"])
