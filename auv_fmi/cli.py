@@ -87,45 +87,24 @@ def _run(args: argparse.Namespace) -> int:
     if args.system is None:
         return _fail("run", ValueError("give a system file (.ssd or .ssp) or --in-process"), 2)
     order = args.order.replace(",", " ").split() if args.order else None
-    bar = None
+    bar = ProgressBar()
     began = time.monotonic()
     try:
         out.mkdir(parents=True, exist_ok=True)
-
-        def progress(t: float) -> None:
-            nonlocal bar
-            if bar is None:
-                bar = ProgressBar(results_start, results_stop)
-            bar(t)
-
-        from master.simulation import make_settings
-        from master.ssp import read_system
-
-        results_start, results_stop = 0.0, 1.0
-        if sys.stderr.isatty():  # horizon for the progress bar
-            import tempfile
-
-            with tempfile.TemporaryDirectory() as folder:
-                system = read_system(Path(args.system), Path(folder))
-                settings = make_settings(system, None, args.stop_time, args.step,
-                                         args.algorithm, args.output_interval)
-                results_start, results_stop = settings.start_time, settings.stop_time
         results = simulate(args.system, stop_time=args.stop_time, step=args.step,
                            algorithm=args.algorithm, parameters=dict(args.param),
                            parameter_files=args.parameters, order=order,
                            record=args.record.split(",") if args.record else None,
                            output_interval=args.output_interval,
                            results_file=out / "results.csv", keep=False,
-                           progress=progress if sys.stderr.isatty() else None)
+                           progress=bar if bar.enabled else None)
     except Interrupted as error:
-        if bar is not None:
-            bar.close()
+        bar.close()
         print(f"auv-fmi run: {error}; the results up to there are in {out / 'results.csv'}",
               file=sys.stderr)
         return 130
     except MasterError as error:
-        if bar is not None:
-            bar.close()
+        bar.close()
         kept = ""
         csv = out / "results.csv"
         if isinstance(error, SimulationError) and csv.is_file():
@@ -133,8 +112,7 @@ def _run(args: argparse.Namespace) -> int:
                 rows = sum(1 for _ in f) - 1
             kept = f" ({rows} rows recorded before the error are in {csv})"
         return _fail("run", MasterError(f"{error.args[0]}{kept}"))
-    if bar is not None:
-        bar.close()
+    bar.close()
     info = results.info
     _write_run_info(out, info)
     wall = time.monotonic() - began

@@ -220,13 +220,15 @@ class Simulation:
             self._read(name, s.start_time)
         recorder.record(s.start_time, self._row())
 
-    def run(self, recorder: Recorder, progress: Callable[[float], None] | None = None) -> None:
+    def run(self, recorder: Recorder,
+            progress: Callable[[float, float, float], None] | None = None) -> None:
         self.initialize(recorder)
         self.advance(recorder, 0, self.settings.steps, progress)
 
     def advance(self, recorder: Recorder | None, first: int, last: int,
-                progress: Callable[[float], None] | None = None) -> None:
-        """Macro steps ``first`` .. ``last - 1`` (from t_first to t_last)."""
+                progress: Callable[[float, float, float], None] | None = None) -> None:
+        """Macro steps ``first`` .. ``last - 1`` (from t_first to t_last); ``progress`` is
+        called after each with (time, start time, stop time)."""
         s = self.settings
         order = self.order
         steps = [(self.slaves[n], self.slaves[n].fmu.fmi2DoStep) for n in order]
@@ -252,7 +254,7 @@ class Simulation:
             if recorder is not None and (k + 1) % every == 0:
                 recorder.record(t_next, self._row())
             if progress is not None:
-                progress(t_next)
+                progress(t_next, s.start_time, s.stop_time)
             if self.stop_requested:
                 raise Interrupted(f"interrupted at t = {t_next:.6g} s, after {k + 1} of "
                                   f"{s.steps} steps", t_next)
@@ -318,7 +320,7 @@ def simulate(system: str | Path, stop_time: float | None = None, step: float | N
              parameter_files: list[str | Path] = (), record: list[str] | None = None,
              output_interval: float | None = None, order: list[str] | None = None,
              results_file: str | Path | None = None, keep: bool = True,
-             progress: Callable[[float], None] | None = None) -> Results:
+             progress: Callable[[float, float, float], None] | None = None) -> Results:
     """Run the SSP system in ``system`` (``.ssd`` or ``.ssp``) and return its results.
 
     ``parameters`` ({"component.variable": value}) override the ``.ssv`` files of
