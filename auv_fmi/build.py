@@ -19,7 +19,7 @@ from pathlib import Path
 
 import fmpy
 
-from auv_fmi.units import add_units_to_fmu
+from auv_fmi.units import add_units
 
 log = logging.getLogger(__name__)
 
@@ -97,19 +97,23 @@ def compile_bridge(workdir: Path) -> Path | None:
     return target
 
 
-def install_bridge(fmu: Path, identifier: str, bridge: Path) -> None:
-    """Put ``bridge`` in front of pythonfmu's linux64 binary inside ``fmu``."""
+def postprocess(fmu: Path, identifier: str, bridge: Path | None) -> None:
+    """Rewrite pythonfmu's ``fmu`` once: units in modelDescription.xml (auv_fmi.units)
+    and, if ``bridge`` is given, the status bridge in front of pythonfmu's linux64 binary
+    (which moves to ``binaries/linux64/pythonfmu-export.so``)."""
     binary = f"binaries/linux64/{identifier}.so"
     inner = f"binaries/linux64/{BRIDGE_INNER}"
     with zipfile.ZipFile(fmu) as source:
         entries = [(info, source.read(info)) for info in source.infolist()]
     names = {info.filename for info, _ in entries}
-    if binary not in names or inner in names:
+    if bridge is not None and (binary not in names or inner in names):
         raise BuildError(f"{fmu}: unexpected layout for the status bridge ({binary})")
     temporary = fmu.with_suffix(".tmp")
     with zipfile.ZipFile(temporary, "w", zipfile.ZIP_DEFLATED) as target:
         for info, data in entries:
-            if info.filename == binary:
+            if info.filename == "modelDescription.xml":
+                target.writestr(info, add_units(data))
+            elif bridge is not None and info.filename == binary:
                 target.writestr(inner, data)
                 target.write(bridge, binary)
             else:
@@ -159,9 +163,7 @@ def build_all(out: Path, specs: tuple[FmuSpec, ...] = FMUS, status_bridge: bool 
         bridge = compile_bridge(Path(workdir)) if status_bridge else None
         for spec in specs:
             fmu = build_pythonfmu(spec, out, STATE_OPTIONS)
-            add_units_to_fmu(fmu)
-            if bridge is not None and spec.guarded:
-                install_bridge(fmu, spec.identifier, bridge)
+            postprocess(fmu, spec.identifier, bridge if spec.guarded else None)
             built.append(fmu)
     if c_fmus and not have_c_toolchain():
         log.warning("no C compiler or cmake: %s not built", ", ".join(c_fmus))

@@ -10,8 +10,6 @@ variable's ``<Real>`` element and one ``<Unit>`` with its SI ``<BaseUnit>`` expo
 from __future__ import annotations
 
 import re
-import zipfile
-from pathlib import Path
 
 from lxml import etree
 
@@ -73,15 +71,3 @@ def add_units(xml: bytes) -> bytes:
         anchor.addnext(definitions)
     return etree.tostring(root, pretty_print=True, xml_declaration=True, encoding="UTF-8")
 
-
-def add_units_to_fmu(fmu: Path) -> None:
-    """Rewrite ``fmu`` with units in its modelDescription.xml."""
-    with zipfile.ZipFile(fmu) as source:
-        entries = [(info, source.read(info)) for info in source.infolist()]
-    temporary = fmu.with_suffix(".units.tmp")
-    with zipfile.ZipFile(temporary, "w", zipfile.ZIP_DEFLATED) as target:
-        for info, data in entries:
-            if info.filename == "modelDescription.xml":
-                data = add_units(data)
-            target.writestr(info, data)
-    temporary.replace(fmu)

@@ -58,16 +58,14 @@ class ARCController(Fmi2Slave):
             self.add_output(name, self.core.outputs[name], text)
 
     def initialize(self) -> None:
-        self.core = ARCCore(ARCParameters(**{f.name: getattr(self, f.name)
-                                             for f in fields(ARCParameters)}))
+        self.core = ARCCore(self.values_of(ARCParameters))
         self._publish(self.core.outputs)
 
     def save_core(self) -> dict:
         return self.core.save()
 
     def restore_core(self, state: dict) -> None:
-        self.core = ARCCore(ARCParameters(**{f.name: getattr(self, f.name)
-                                             for f in fields(ARCParameters)}))
+        self.core = ARCCore(self.values_of(ARCParameters))
         self.core.restore(state)
 
     def step(self, t: float, h: float) -> None:

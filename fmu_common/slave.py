@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import traceback
 from abc import abstractmethod
+from dataclasses import fields
 
 from pythonfmu import Boolean, Fmi2Causality, Fmi2Initial, Fmi2Slave, Fmi2Variability, Real
 from pythonfmu.enums import Fmi2Status
@@ -74,6 +75,10 @@ class GuardedSlave(Fmi2Slave):
         self.register_variable(Real(name, causality=Fmi2Causality.output,
                                     variability=Fmi2Variability.continuous,
                                     initial=Fmi2Initial.exact, description=description))
+
+    def values_of(self, spec):
+        """An instance of the dataclass ``spec`` from the parameters of the same names."""
+        return spec(**{f.name: getattr(self, f.name) for f in fields(spec)})
 
     # -- hooks for subclasses --
     def save_core(self) -> dict:

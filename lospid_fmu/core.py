@@ -16,19 +16,8 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass
 
+from controller_fmu.guidance import clamp, wrap
 from fmu_common.validate import ParameterError, nonnegative, positive
-
-TWO_PI = 2.0 * math.pi
-
-
-def wrap(angle: float) -> float:
-    """Wrap to (-pi, pi]."""
-    wrapped = math.fmod(angle + math.pi, TWO_PI)
-    return (wrapped + TWO_PI if wrapped <= 0.0 else wrapped) - math.pi
-
-
-def clamp(value: float, limit: float) -> float:
-    return -limit if value < -limit else limit if value > limit else value
 
 
 @dataclass(frozen=True)
@@ -95,10 +84,11 @@ class LOSPIDController:
         limits = (p.integral_limit_u / max(p.ki_u, 1e-12), p.integral_limit_psi /
                   max(p.ki_psi, 1e-12), p.integral_limit_z / max(p.ki_z, 1e-12))
         for i, (error, limit) in enumerate(zip(errors, limits)):
-            self.integral[i] = clamp(self.integral[i] + error * h, limit)
+            self.integral[i] = clamp(self.integral[i] + error * h, -limit, limit)
         tau_u = p.kp_u * errors[0] + p.ki_u * self.integral[0]
         tau_r = p.kp_psi * e_psi + p.ki_psi * self.integral[1] - p.kd_psi * r
         tau_w = p.kp_z * errors[2] + p.ki_z * self.integral[2] + p.kd_z * (dz_d - w)
-        self.outputs = {"tau_u": clamp(tau_u, p.tau_u_max), "tau_r": clamp(tau_r, p.tau_r_max),
-                        "tau_w": clamp(tau_w, p.tau_w_max)}
+        self.outputs = {"tau_u": clamp(tau_u, -p.tau_u_max, p.tau_u_max),
+                        "tau_r": clamp(tau_r, -p.tau_r_max, p.tau_r_max),
+                        "tau_w": clamp(tau_w, -p.tau_w_max, p.tau_w_max)}
         return self.outputs

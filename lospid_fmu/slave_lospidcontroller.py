@@ -37,8 +37,7 @@ class LOSPIDController(Fmi2Slave):
         self.core = LOSPIDCore(default)
 
     def initialize(self) -> None:
-        self.core = LOSPIDCore(LOSPIDParameters(**{f.name: getattr(self, f.name)
-                                                   for f in fields(LOSPIDParameters)}))
+        self.core = LOSPIDCore(self.values_of(LOSPIDParameters))
 
     def save_core(self) -> dict:
         return {"integral": list(self.core.integral), "outputs": dict(self.core.outputs)}

@@ -9,12 +9,18 @@ import numpy as np
 
 
 def write_csv(path: Path, results: dict[str, np.ndarray]) -> Path:
-    """Write ``results`` (``time`` first) to ``path`` with full double precision."""
-    names = ["time", *[name for name in results if name != "time"]]
-    table = np.column_stack([np.asarray(results[name], float) for name in names])
-    path.parent.mkdir(parents=True, exist_ok=True)
-    header = ",".join(f'"{name}"' for name in names)
-    np.savetxt(path, table, delimiter=",", header=header, comments="", fmt="%.17g")
+    """Write ``results`` (``time`` first) to ``path``, in the same format as the
+    master's streamed results (master.recorder.Recorder)."""
+    from master.recorder import Recorder
+
+    names = [name for name in results if name != "time"]
+    columns = [np.asarray(results[name], float).tolist() for name in names]
+    recorder = Recorder(names, 0, path, keep=False)
+    try:
+        for i, time in enumerate(np.asarray(results["time"], float).tolist()):
+            recorder.record(time, [column[i] for column in columns])
+    finally:
+        recorder.close()
     return path
 
 

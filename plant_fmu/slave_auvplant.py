@@ -75,13 +75,9 @@ class AUVPlant(Fmi2Slave):
 
     def initialize(self) -> None:
         self.model = AUVPlantModel(
-            vehicle=self._collect(VehicleParameters), disturbance=self._collect(Disturbance),
+            vehicle=self.values_of(VehicleParameters), disturbance=self.values_of(Disturbance),
             state=tuple(getattr(self, f"{n}0") for n in STATE_NAMES), h_max=self.h_max)
         self._publish(self._start_time)
-
-    def _collect(self, spec):
-        """Build the parameter dataclass ``spec`` from the FMU's parameter attributes."""
-        return spec(**{f.name: getattr(self, f.name) for f in fields(spec)})
 
     def save_core(self) -> dict:
         return {"state": list(self.model.state) if self.model else None,

@@ -37,7 +37,7 @@ class HelixReference(Fmi2Slave):
         self._start_time = start_time
 
     def initialize(self) -> None:
-        self.helix = Helix(**{name: getattr(self, name) for name in PARAMETERS})
+        self.helix = self.values_of(Helix)
         self._publish(self._start_time)
 
     def save_core(self) -> dict:
@@ -45,7 +45,7 @@ class HelixReference(Fmi2Slave):
 
     def restore_core(self, state: dict) -> None:
         self._start_time = state["start_time"]
-        self.helix = Helix(**{name: getattr(self, name) for name in PARAMETERS})
+        self.helix = self.values_of(Helix)
 
     def step(self, t: float, h: float) -> None:
         self._publish(t + h)
