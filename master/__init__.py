@@ -1,6 +1,6 @@
 """Generic FMI 2.0 co-simulation master built on fmpy (knows nothing about AUVs)."""
 
 from master.recorder import Results
-from master.simulation import simulate
+from master.runner import Runner, simulate
 
-__all__ = ["Results", "simulate"]
+__all__ = ["Results", "Runner", "simulate"]

@@ -4,9 +4,7 @@ and always terminate and free. Knows nothing about the models it runs."""
 from __future__ import annotations
 
 import math
-import shutil
 import signal
-import tempfile
 import threading
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -14,13 +12,11 @@ from pathlib import Path
 
 from fmpy import extract
 
-from master.errors import ConfigurationError, Interrupted, SimulationError, SystemFileError
-from master.ordering import check_order, gauss_seidel_order
-from master.recorder import Recorder, Results
+from master.errors import ConfigurationError, Interrupted, SimulationError
+from master.recorder import Recorder
 from master.slaves import Slave, ValueBuffer
-from master.ssp import read_ssv, read_system
 from master.system import Endpoint, SystemDescription
-from master.validation import CheckedSystem, check_parameter, check_system
+from master.validation import CheckedSystem
 
 ALGORITHMS = ("gauss-seidel", "jacobi")
 NUMERIC = ("Real", "Integer", "Enumeration", "Boolean")
@@ -112,22 +108,29 @@ class StopOnInterrupt:
         return False
 
 
+def load_slaves(checked: CheckedSystem, workdir: Path) -> dict[str, Slave]:
+    """Unpack every component's FMU under ``workdir`` and load its binary (one Slave per
+    component, not yet instantiated)."""
+    slaves = {}
+    for name, component in checked.system.components.items():
+        unzipped = extract(str(component.fmu), unzipdir=str(workdir / name))
+        slaves[name] = Slave(name, checked.descriptions[name], Path(unzipped))
+    return slaves
+
+
 class Simulation:
-    """One run of a checked system in ``workdir`` (FMUs are unpacked there).
+    """Runs of a checked system with the instances in ``slaves``.
 
     Recorded values are read after each component's step: outputs at the end of the step,
     inputs as the component held them over the step.
     """
 
     def __init__(self, checked: CheckedSystem, settings: Settings, order: list[str],
-                 record: list[Endpoint], workdir: Path):
+                 record: list[Endpoint], slaves: dict[str, Slave]):
         self.checked, self.settings, self.order = checked, settings, order
         self.system = checked.system
         self.stop_requested = False  # set by SIGINT; checked between macro steps
-        self.slaves: dict[str, Slave] = {}
-        for name, component in self.system.components.items():
-            unzipped = extract(str(component.fmu), unzipdir=str(workdir / name))
-            self.slaves[name] = Slave(name, checked.descriptions[name], Path(unzipped))
+        self.slaves = slaves
         self._plan(record)
 
     # -- the data paths, computed once --------------------------------------------------
@@ -193,13 +196,19 @@ class Simulation:
         return [buffer.values[index] for buffer, index in self.record_from]
 
     # -- the run --------------------------------------------------------------------------
-    def initialize(self, recorder: Recorder) -> None:
+    def initialize(self, recorder: Recorder,
+                   parameters: dict[str, dict[str, object]] | None = None) -> None:
+        """Instantiate (unless the instances were reset for this run), set the parameter
+        values (per component; default: the system's bindings), initialise, record t0."""
         s = self.settings
+        self.stop_requested = False
         for name, slave in self.slaves.items():
-            slave.instantiate()
-            component = self.system.components[name]
-            if component.parameters:
-                slave.set_values(component.parameters)
+            if not slave.instantiated:
+                slave.instantiate()
+            values = (self.system.components[name].parameters if parameters is None
+                      else parameters[name])
+            if values:
+                slave.set_values(values)
             slave.call("fmi2SetupExperiment", slave.fmu.setupExperiment, None, s.start_time,
                        s.stop_time, time=s.start_time)
         for slave in self.slaves.values():
@@ -221,8 +230,9 @@ class Simulation:
         recorder.record(s.start_time, self._row())
 
     def run(self, recorder: Recorder,
-            progress: Callable[[float, float, float], None] | None = None) -> None:
-        self.initialize(recorder)
+            progress: Callable[[float, float, float], None] | None = None,
+            parameters: dict[str, dict[str, object]] | None = None) -> None:
+        self.initialize(recorder, parameters)
         self.advance(recorder, 0, self.settings.steps, progress)
 
     def advance(self, recorder: Recorder | None, first: int, last: int,
@@ -272,7 +282,13 @@ class Simulation:
         for name in self.slaves:
             self._read(name, time)
 
+    def terminate(self) -> None:
+        """fmi2Terminate every instance that ended the run without an error."""
+        for slave in self.slaves.values():
+            slave.terminate()
+
     def close(self) -> None:
+        """Terminate and free every instance that is not dead."""
         for slave in self.slaves.values():
             slave.terminate_and_free()
 
@@ -283,11 +299,15 @@ def default_record(checked: CheckedSystem) -> list[Endpoint]:
             for v in variables.values() if v.causality == "output" and v.type in NUMERIC]
 
 
-def effective_parameters(checked: CheckedSystem) -> dict[str, object]:
-    """Every parameter's value in the run: its binding, else its start value."""
+def effective_parameters(checked: CheckedSystem,
+                         bindings: dict[str, dict[str, object]] | None = None
+                         ) -> dict[str, object]:
+    """Every parameter's value in the run: its binding (default: the system's), else its
+    start value."""
     values: dict[str, object] = {}
     for name, variables in checked.variables.items():
-        bound = checked.system.components[name].parameters
+        bound = (checked.system.components[name].parameters if bindings is None
+                 else bindings[name])
         for v in variables.values():
             if v.causality == "parameter":
                 value = bound.get(v.name, v.start)
@@ -312,65 +332,3 @@ def parse_record(checked: CheckedSystem, names: list[str]) -> list[Endpoint]:
             raise ConfigurationError(f"cannot record {text!r}: type {found.type}")
         endpoints.append(Endpoint(component, variable))
     return endpoints
-
-
-def simulate(system: str | Path, stop_time: float | None = None, step: float | None = None,
-             start_time: float | None = None, algorithm: str = "gauss-seidel",
-             parameters: dict[str, object] | None = None,
-             parameter_files: list[str | Path] = (), record: list[str] | None = None,
-             output_interval: float | None = None, order: list[str] | None = None,
-             results_file: str | Path | None = None, keep: bool = True,
-             progress: Callable[[float, float, float], None] | None = None) -> Results:
-    """Run the SSP system in ``system`` (``.ssd`` or ``.ssp``) and return its results.
-
-    ``parameters`` ({"component.variable": value}) override the ``.ssv`` files of
-    ``parameter_files``, which override the system's own bindings. ``record`` lists the
-    ``component.variable`` to record (default: every output). ``order`` overrides the
-    Gauss-Seidel order. With ``results_file`` the rows are streamed to that CSV as the run
-    goes; with ``keep=False`` no rows are kept in memory (``Results.kept`` is False).
-    ``Results.info`` tells how the run was made (settings, order, parameter values).
-    """
-    workdir = Path(tempfile.mkdtemp(prefix="auv_fmi_master_"))
-    try:
-        description = read_system(Path(system), workdir / "system")
-        settings = make_settings(description, start_time, stop_time, step, algorithm,
-                                 output_interval)
-        checked = check_system(description)
-        overrides: dict[str, object] = {}
-        for path in parameter_files:
-            overrides |= read_ssv(Path(path))
-        overrides |= parameters or {}
-        for key, value in overrides.items():
-            component, _, variable = key.partition(".")
-            if component not in description.components or not variable:
-                raise SystemFileError(f"parameter {key!r}: no component {component!r} in "
-                                      f"{description.source} (use component.variable)")
-            description.components[component].parameters[variable] = check_parameter(
-                checked, Endpoint(component, variable), value, "run parameters")
-        if order is None:
-            order = description.order
-        run_order = check_order(description, list(order)) if order else \
-            gauss_seidel_order(description)[0]
-        endpoints = parse_record(checked, record) if record is not None else \
-            default_record(checked)
-        rows = settings.steps // settings.output_every + 1
-        recorder = Recorder([str(e) for e in endpoints], rows,
-                            Path(results_file) if results_file else None, keep)
-        simulation = None
-        try:
-            simulation = Simulation(checked, settings, run_order, endpoints, workdir)
-            with StopOnInterrupt(simulation):
-                simulation.run(recorder, progress)
-        finally:
-            recorder.close()
-            if simulation is not None:
-                simulation.close()
-        info = {
-            "system": str(description.source), "algorithm": settings.algorithm,
-            "start_time": settings.start_time, "stop_time": settings.stop_time,
-            "step": settings.step, "output_interval": settings.step * settings.output_every,
-            "order": run_order, "parameters": effective_parameters(checked),
-        }
-        return recorder.results(info)
-    finally:
-        shutil.rmtree(workdir, ignore_errors=True)

@@ -43,7 +43,8 @@ class Slave:
                              instanceName=name)
         self.instantiated = False
         self.alive = True  # False after fmi2Fatal: never call the instance again
-        self.failed = False  # after fmi2Error or fmi2Fatal: only terminate/free remain
+        self.failed = False  # after fmi2Error or fmi2Fatal: only reset/free remain
+        self.terminated = False
 
     def call(self, what: str, function, *args, time: float | None = None):
         """Run an FMI call; on failure raise SimulationError with the FMU's messages."""
@@ -72,6 +73,19 @@ class Slave:
                                   self.name) from None
         self.instantiated = True
 
+    def reset(self) -> None:
+        """fmi2Reset: back to the state right after fmi2Instantiate, for another run with
+        the same instance (FMI 2.0 allows it after fmi2Terminate and after fmi2Error)."""
+        self.log.messages.clear()
+        self.call("fmi2Reset", self.fmu.reset)
+        self.failed = self.terminated = False
+
+    def terminate(self) -> None:
+        """fmi2Terminate after a run that ended without an error; the instance stays."""
+        if self.instantiated and not self.failed and not self.terminated:
+            self.call("fmi2Terminate", self.fmu.terminate)
+            self.terminated = True
+
     def set_values(self, values: dict[str, object], what: str = "setting start values",
                    time: float | None = None) -> None:
         """Set variables by name, grouped by type."""
@@ -93,15 +107,17 @@ class Slave:
         """Terminate (if initialised and not dead) and free (if not dead)."""
         if not self.instantiated or not self.alive:
             return
-        try:
-            self.fmu.terminate()
-        except Exception:
-            pass
+        if not self.terminated:
+            try:
+                self.fmu.terminate()
+            except Exception:
+                pass
         try:
             self.fmu.freeInstance()
         except Exception:
             pass
         self.instantiated = False
+        self.log.close()
 
 
 class ValueBuffer:

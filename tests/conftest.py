@@ -7,10 +7,11 @@ from pathlib import Path
 
 import pytest
 
-from auv_fmi.build import build_all
+from auv_fmi.build import COMMON, FmuSpec, build_all
 from tests.fmu_tools import Instance
 
 ROOT = Path(__file__).resolve().parent.parent
+DATA = Path(__file__).parent / "data"
 
 
 @pytest.fixture(scope="session")
@@ -47,6 +48,18 @@ def paper_ssd(fmu_dir, tmp_path_factory) -> Path:
     for name in ("paper.ssd", "bluerov2.ssv"):
         shutil.copy(ROOT / "systems" / name, folder / "systems" / name)
     return folder / "systems" / "paper.ssd"
+
+
+@pytest.fixture(scope="session")
+def lab(tmp_path_factory) -> Path:
+    """A folder with test FMUs: FirstOrder, Faults (guarded), Fatal (plain pythonfmu)."""
+    folder = tmp_path_factory.mktemp("lab")
+    build_all(folder, (
+        FmuSpec("FirstOrder", DATA / "slave_firstorder_for_tests.py", (COMMON,)),
+        FmuSpec("Faults", DATA / "slave_faults_for_tests.py", (COMMON,)),
+        FmuSpec("Fatal", DATA / "slave_fatal_for_tests.py", (), guarded=False),
+    ))
+    return folder
 
 
 _exit_status = {"code": None}

@@ -71,3 +71,37 @@ class Instance:
             self.alive = False
         self.log.close()
         shutil.rmtree(self.unzipped, ignore_errors=True)
+
+
+HEADER = '''<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription version="1.0" name="case"
+    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription">
+  <ssd:System name="case">
+    <ssd:Elements>
+{components}
+    </ssd:Elements>
+{connections}
+    <ssd:Annotations>
+      <ssc:Annotation type="org.auv-fmi.master">
+        <master:CoSimulation xmlns:master="urn:auv-fmi:master" stepSize="0.01"/>
+      </ssc:Annotation>
+    </ssd:Annotations>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="1"/>
+</ssd:SystemStructureDescription>
+'''
+
+
+def system(folder: Path, name: str, components: dict[str, str],
+           connections: list[tuple[str, str, str, str]] = ()) -> Path:
+    """Write ``folder/name.ssd`` with these components (name: FMU file) and connections."""
+    parts = "\n".join(f'      <ssd:Component name="{n}" source="{s}"/>'
+                      for n, s in components.items())
+    links = "\n".join(f'      <ssd:Connection startElement="{a}" startConnector="{b}" '
+                      f'endElement="{c}" endConnector="{d}"/>' for a, b, c, d in connections)
+    if links:
+        links = f"    <ssd:Connections>\n{links}\n    </ssd:Connections>"
+    path = folder / f"{name}.ssd"
+    path.write_text(HEADER.format(components=parts, connections=links))
+    return path

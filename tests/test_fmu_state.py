@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from master.recorder import Recorder
-from master.simulation import Simulation, default_record, make_settings
+from master.simulation import Simulation, default_record, load_slaves, make_settings
 from master.ssp import read_system
 from master.validation import check_system
 
@@ -23,7 +23,7 @@ def paper_simulation(paper_ssd):
         settings = make_settings(system, None, 200.0, None, "gauss-seidel", None)
         endpoints = default_record(checked)
         simulation = Simulation(checked, settings, ["controller", "reference", "plant"],
-                                endpoints, Path(folder))
+                                endpoints, load_slaves(checked, Path(folder)))
         try:
             yield simulation, len(endpoints)
         finally:

@@ -14,45 +14,12 @@ from pathlib import Path
 
 import pytest
 
-from auv_fmi.build import COMMON, FmuSpec, build_all, build_c_fmu, have_c_toolchain
+from auv_fmi.build import build_c_fmu, have_c_toolchain
+from tests.fmu_tools import system
 
 DATA = Path(__file__).parent / "data"
 ROOT = Path(__file__).resolve().parent.parent
 AUV_FMI = str(Path(sys.executable).with_name("auv-fmi"))
-HEADER = '''<?xml version="1.0" encoding="UTF-8"?>
-<ssd:SystemStructureDescription version="1.0" name="case"
-    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
-    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription">
-  <ssd:System name="case">
-    <ssd:Elements>
-{components}
-    </ssd:Elements>
-{connections}
-    <ssd:Annotations>
-      <ssc:Annotation type="org.auv-fmi.master">
-        <master:CoSimulation xmlns:master="urn:auv-fmi:master" stepSize="0.01"/>
-      </ssc:Annotation>
-    </ssd:Annotations>
-  </ssd:System>
-  <ssd:DefaultExperiment startTime="0" stopTime="1"/>
-</ssd:SystemStructureDescription>
-'''
-
-
-def system(folder: Path, name: str, components: dict[str, str],
-           connections: list[tuple[str, str, str, str]] = ()) -> Path:
-    """Write ``folder/name.ssd`` with these components (name: FMU file) and connections."""
-    parts = "\n".join(f'      <ssd:Component name="{n}" source="{s}"/>'
-                      for n, s in components.items())
-    links = "\n".join(f'      <ssd:Connection startElement="{a}" startConnector="{b}" '
-                      f'endElement="{c}" endConnector="{d}"/>' for a, b, c, d in connections)
-    if links:
-        links = f"    <ssd:Connections>\n{links}\n    </ssd:Connections>"
-    path = folder / f"{name}.ssd"
-    path.write_text(HEADER.format(components=parts, connections=links))
-    return path
-
-
 def run(*args: str, cwd: Path, timeout: float = 300) -> subprocess.CompletedProcess:
     done = subprocess.run([AUV_FMI, "run", *args], cwd=cwd, capture_output=True, text=True,
                           timeout=timeout)
@@ -67,18 +34,6 @@ def run(*args: str, cwd: Path, timeout: float = 300) -> subprocess.CompletedProc
 def rows(path: Path) -> list[list[str]]:
     with path.open() as f:
         return list(csv.reader(f))[1:]
-
-
-@pytest.fixture(scope="module")
-def lab(tmp_path_factory) -> Path:
-    """A folder with test FMUs: FirstOrder, Faults (guarded), Fatal (plain pythonfmu)."""
-    folder = tmp_path_factory.mktemp("lab")
-    build_all(folder, (
-        FmuSpec("FirstOrder", DATA / "slave_firstorder_for_tests.py", (COMMON,)),
-        FmuSpec("Faults", DATA / "slave_faults_for_tests.py", (COMMON,)),
-        FmuSpec("Fatal", DATA / "slave_fatal_for_tests.py", (), guarded=False),
-    ))
-    return folder
 
 
 # 1 -------------------------------------------------------------------------------------

@@ -1,0 +1,169 @@
+"""Run one system many times: load each FMU once, reuse its instances across runs.
+
+A :class:`Runner` reads and checks the system file once. Its first run unpacks the FMUs,
+loads their binaries and instantiates them; every later run calls fmi2Reset (FMI 2.0: back
+to the state right after fmi2Instantiate) instead of unpacking, loading and instantiating
+again. An instance that died (fmi2Fatal) or that cannot be reset is never called again:
+the next run unpacks a fresh copy of the FMUs. :func:`simulate` is a Runner used once.
+"""
+
+from __future__ import annotations
+
+import itertools
+import shutil
+import tempfile
+from collections.abc import Callable, Mapping
+from pathlib import Path
+
+from master.errors import SimulationError, SystemFileError
+from master.ordering import check_order, gauss_seidel_order
+from master.recorder import Recorder, Results
+from master.simulation import (
+    Simulation,
+    StopOnInterrupt,
+    default_record,
+    effective_parameters,
+    load_slaves,
+    make_settings,
+    parse_record,
+)
+from master.ssp import read_ssv, read_system
+from master.system import Endpoint
+from master.validation import check_parameter, check_system
+
+Progress = Callable[[float, float, float], None]
+
+
+class Runner:
+    """A checked system and its settings, ready to be run with different parameter values.
+
+    ``parameter_files`` (``.ssv``) override the system's bindings for every run; the
+    ``parameters`` of :meth:`run` ({"component.variable": value}) override both for that
+    run. Use as a context manager, or call :meth:`close`, to free the instances.
+    """
+
+    def __init__(self, system: str | Path, stop_time: float | None = None,
+                 step: float | None = None, start_time: float | None = None,
+                 algorithm: str = "gauss-seidel", parameter_files: list[str | Path] = (),
+                 record: list[str] | None = None, output_interval: float | None = None,
+                 order: list[str] | None = None):
+        self.workdir = Path(tempfile.mkdtemp(prefix="auv_fmi_master_"))
+        try:
+            self.description = read_system(Path(system), self.workdir / "system")
+            self.settings = make_settings(self.description, start_time, stop_time, step,
+                                          algorithm, output_interval)
+            self.checked = check_system(self.description)
+            self.bindings = {name: dict(c.parameters)
+                             for name, c in self.description.components.items()}
+            overrides: dict[str, object] = {}
+            for path in parameter_files:
+                overrides |= read_ssv(Path(path))
+            self.bindings = self.bind(overrides)
+            if order is None:
+                order = self.description.order
+            self.order = check_order(self.description, list(order)) if order else \
+                gauss_seidel_order(self.description)[0]
+            self.record = parse_record(self.checked, record) if record is not None else \
+                default_record(self.checked)
+        except BaseException:
+            shutil.rmtree(self.workdir, ignore_errors=True)
+            raise
+        self.simulation: Simulation | None = None
+        self.loads = 0  # how many times the FMUs were unpacked and loaded
+        self.runs = 0
+        self._copies = itertools.count()
+
+    def bind(self, parameters: Mapping[str, object] | None) -> dict[str, dict[str, object]]:
+        """The per-component bindings of a run: the runner's, overridden by
+        ``parameters`` (checked against the model descriptions)."""
+        bindings = {name: dict(values) for name, values in self.bindings.items()}
+        for key, value in (parameters or {}).items():
+            component, _, variable = key.partition(".")
+            if component not in bindings or not variable:
+                raise SystemFileError(f"parameter {key!r}: no component {component!r} in "
+                                      f"{self.description.source} (use component.variable)")
+            bindings[component][variable] = check_parameter(
+                self.checked, Endpoint(component, variable), value, "run parameters")
+        return bindings
+
+    def _ready(self) -> Simulation:
+        """Instances for the next run: the previous run's, reset, if they can be."""
+        simulation = self.simulation
+        if simulation is not None:
+            try:
+                if all(s.alive for s in simulation.slaves.values()):
+                    for slave in simulation.slaves.values():
+                        slave.reset()
+                    return simulation
+            except SimulationError:
+                pass
+            simulation.close()  # frees the instances that are not dead
+            self.simulation = None
+        slaves = load_slaves(self.checked, self.workdir / f"fmus{next(self._copies)}")
+        self.simulation = Simulation(self.checked, self.settings, self.order, self.record,
+                                     slaves)
+        self.loads += 1
+        return self.simulation
+
+    def run(self, parameters: Mapping[str, object] | None = None,
+            results_file: str | Path | None = None, keep: bool = True,
+            progress: Progress | None = None) -> Results:
+        """One co-simulation with ``parameters`` ({"component.variable": value}).
+
+        With ``results_file`` the rows are streamed to that CSV as the run goes; with
+        ``keep=False`` no rows are kept in memory. ``Results.info`` tells how the run was
+        made (settings, order, every parameter's value)."""
+        bindings = self.bind(parameters)
+        s = self.settings
+        recorder = Recorder([str(e) for e in self.record], s.steps // s.output_every + 1,
+                            Path(results_file) if results_file else None, keep)
+        try:
+            simulation = self._ready()
+            self.runs += 1
+            with StopOnInterrupt(simulation):
+                simulation.run(recorder, progress, bindings)
+            simulation.terminate()
+        finally:
+            recorder.close()
+        info = {
+            "system": str(self.description.source), "algorithm": s.algorithm,
+            "start_time": s.start_time, "stop_time": s.stop_time, "step": s.step,
+            "output_interval": s.step * s.output_every, "order": self.order,
+            "parameters": effective_parameters(self.checked, bindings),
+        }
+        return recorder.results(info)
+
+    def close(self) -> None:
+        """Free every instance that is not dead and delete the unpacked FMUs."""
+        if self.simulation is not None:
+            self.simulation.close()
+            self.simulation = None
+        shutil.rmtree(self.workdir, ignore_errors=True)
+
+    def __enter__(self) -> Runner:
+        return self
+
+    def __exit__(self, *exc) -> bool:
+        self.close()
+        return False
+
+
+def simulate(system: str | Path, stop_time: float | None = None, step: float | None = None,
+             start_time: float | None = None, algorithm: str = "gauss-seidel",
+             parameters: dict[str, object] | None = None,
+             parameter_files: list[str | Path] = (), record: list[str] | None = None,
+             output_interval: float | None = None, order: list[str] | None = None,
+             results_file: str | Path | None = None, keep: bool = True,
+             progress: Progress | None = None) -> Results:
+    """Run the SSP system in ``system`` (``.ssd`` or ``.ssp``) once and return its results.
+
+    ``parameters`` ({"component.variable": value}) override the ``.ssv`` files of
+    ``parameter_files``, which override the system's own bindings. ``record`` lists the
+    ``component.variable`` to record (default: every output). ``order`` overrides the
+    Gauss-Seidel order. With ``results_file`` the rows are streamed to that CSV as the run
+    goes; with ``keep=False`` no rows are kept in memory (``Results.kept`` is False).
+    ``Results.info`` tells how the run was made (settings, order, parameter values).
+    """
+    with Runner(system, stop_time, step, start_time, algorithm, parameter_files, record,
+                output_interval, order) as runner:
+        return runner.run(parameters, results_file, keep, progress)
