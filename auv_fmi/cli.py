@@ -1,4 +1,5 @@
-"""Command line: ``auv-fmi build | run | report | plot | pack | ablation | plant-demo``."""
+"""Command line: ``auv-fmi build | run | sweep | report | plot | pack | ablation |
+plant-demo``."""
 
 from __future__ import annotations
 
@@ -129,6 +130,7 @@ def _run(args: argparse.Namespace) -> int:
 
 # ---------------------------------------------------------------------------- report, plot
 def _load(out: Path):
+    """results.csv and the parameter values in run.json of a run folder."""
     from master.results import read_csv
 
     csv = out / "results.csv"
@@ -140,29 +142,22 @@ def _load(out: Path):
         raise KeyError(f"{csv} is not an AUV run: no column {missing[0]}")
     info_file = out / "run.json"
     info = json.loads(info_file.read_text()) if info_file.is_file() else {}
-    parameters = info.get("parameters", {})
-    truth = {name: parameters[f"plant.{name}"] for name in (
-        "W", "sigma_u", "sigma_v", "sigma_r", "sigma_w") if f"plant.{name}" in parameters}
-    return results, truth
+    return results, info.get("parameters", {})
 
 
 def _report(out: Path) -> int:
-    from auv_fmi.metrics import tracking_metrics
-    from auv_fmi.report import summary, write_metrics
+    from auv_fmi.report import run_metrics, summary, write_metrics
 
     try:
-        results, truth = _load(out)
+        results, parameters = _load(out)
     except (FileNotFoundError, KeyError) as error:
         return _fail("report", error, 2)
-    metrics = tracking_metrics(results)
-    metrics |= {f"true_{name}": value for name, value in truth.items()}
-    if "W" in truth and "sigma_w" in truth:
-        metrics["true_W_plus_sigma_w"] = truth["W"] + truth["sigma_w"]
+    metrics = run_metrics(results, parameters)
     write_metrics(out / "metrics.json", metrics)
     print(summary(metrics))
     if "true_W_plus_sigma_w" in metrics and "mean_W_plus_sigma_w_hat" in metrics:
-        print(f"true values: sigma_u {truth['sigma_u']:g} N, sigma_v {truth['sigma_v']:g} N, "
-              f"W + sigma_w {metrics['true_W_plus_sigma_w']:g} N")
+        print(f"true values: sigma_u {metrics['true_sigma_u']:g} N, sigma_v "
+              f"{metrics['true_sigma_v']:g} N, W + sigma_w {metrics['true_W_plus_sigma_w']:g} N")
     if math.isnan(metrics["horizontal_max"]):
         print("(the run ends before 60 s: no errors over [60, T] s)")
     print(f"wrote {out / 'metrics.json'}")
@@ -171,12 +166,15 @@ def _report(out: Path) -> int:
 
 def _plot(args: argparse.Namespace) -> int:
     from auv_fmi.plots import plot_all
+    from auv_fmi.report import TRUTH
 
     out = Path(args.dir)
     try:
-        results, truth = _load(out)
+        results, parameters = _load(out)
     except (FileNotFoundError, KeyError) as error:
         return _fail("plot", error, 2)
+    truth = {name: parameters[f"plant.{name}"] for name in TRUTH if f"plant.{name}" in
+             parameters}
     for path in plot_all(results, truth, out):
         print(f"wrote {path}")
     return 0
@@ -191,6 +189,85 @@ def _pack(args: argparse.Namespace) -> int:
     except (MasterError, FileNotFoundError, ValueError) as error:
         return _fail("pack", error)
     return 0
+
+
+def _variation(text: str):
+    from auv_fmi.sampling import parse_variation
+
+    try:
+        return parse_variation(text)
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(str(error)) from None
+
+
+def _sweep(args: argparse.Namespace) -> int:
+    from auv_fmi import sweep as sweeping
+    from auv_fmi.progress import ProgressBar
+    from auv_fmi.sweep_report import plot_sweep, summary_tables, write_runs
+    from master.errors import MasterError
+
+    # dask sets its loggers to info when it is imported: follow -v/-q instead
+    logging.getLogger("distributed").setLevel(logging.getLogger().level)
+    systems = [*args.systems, *args.system]
+    if args.workers < 1:
+        return _fail("sweep", ValueError(f"--workers {args.workers}: must be >= 1"), 2)
+    settings = sweeping.RunSettings(args.stop_time, args.step, args.algorithm)
+    try:
+        plan = sweeping.plan(systems, args.vary, args.samples, args.seed, dict(args.param),
+                             settings)
+    except (MasterError, ValueError, FileNotFoundError) as error:
+        return _fail("sweep", error, 2)
+    for system, names in plan.recorded.items():
+        missing = [n for n in AUV_COLUMNS if n not in names]
+        if missing:
+            return _fail("sweep", ValueError(
+                f"{system} is not an AUV system: it has no output {missing[0]} (the sweep "
+                "reports tracking metrics)"), 2)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    names = list(dict.fromkeys([*(v.name for v in plan.variations), *plan.fixed]))
+    total = len(systems) * args.samples
+    state = {"failed": 0}
+    bar = ProgressBar(delay=0.0, describe=lambda done, _, runs: (
+        f"{done:.0f}/{runs:.0f} runs, {state['failed']} failed"))
+    rows: list[dict] = []
+    began = time.monotonic()
+    where = args.scheduler or f"a local cluster of {args.workers} worker processes"
+    print(f"sweep: {total} runs ({args.samples} parameter sets x {len(systems)} systems, "
+          f"seed {args.seed}) on {where}", flush=True)
+    interrupted = False
+    try:
+        with sweeping.cluster(args.workers, args.scheduler) as client:
+            for row in sweeping.execute(plan, client):
+                rows.append(row)
+                state["failed"] += row["status"] != "ok"
+                bar(len(rows), 0, total, force=True)
+    except KeyboardInterrupt:
+        interrupted = True
+    except OSError as error:  # no scheduler at that address, cannot start workers
+        bar.close()
+        return _fail("sweep", OSError(f"cannot use the cluster ({where}): {error}"))
+    finally:
+        bar.close()
+        rows = sweeping.ordered(plan, rows)
+        csv = write_runs(rows, names, out / "runs.csv")
+    wall = time.monotonic() - began
+    info = {"systems": plan.systems, "samples": plan.samples, "seed": plan.seed,
+            "vary": [v.text for v in plan.variations], "fixed": plan.fixed,
+            "settings": vars(settings), "cluster": where, "runs": len(rows),
+            "wall_time": wall}
+    (out / "sweep.json").write_text(json.dumps(info, indent=2) + "\n")
+    if interrupted:
+        print(f"auv-fmi sweep: interrupted after {len(rows)} of {total} runs; they are in "
+              f"{csv}", file=sys.stderr)
+        return 130
+    tables = summary_tables(rows, names, args.threshold)
+    (out / "summary.md").write_text(tables)
+    plot = plot_sweep(rows, out / "sweep.png", args.threshold)
+    print(tables, end="")
+    print(f"{len(rows)} runs in {wall:.1f} s wall, {state['failed']} failed; wrote {csv}, "
+          f"{out / 'summary.md'}, {plot}")
+    return 1 if rows and state["failed"] == len(rows) else 0
 
 
 def _ablation(args: argparse.Namespace) -> int:
@@ -247,6 +324,33 @@ def parser() -> argparse.ArgumentParser:
     run.add_argument("--vehicle", choices=("do_jiang", "bluerov2"), default="do_jiang",
                      help="with --in-process: plant parameter set (and controller damping)")
     run.set_defaults(run=_run)
+
+    sweep = commands.add_parser(
+        "sweep", help="Monte Carlo sweep: many runs with sampled parameters, on dask")
+    sweep.add_argument("systems", nargs="*", metavar="SYSTEM", help="system file(s)")
+    sweep.add_argument("--system", action="append", default=[],
+                       help="another system to compare, with the same parameter sets")
+    sweep.add_argument("--samples", type=int, required=True, help="parameter sets to draw")
+    sweep.add_argument("--vary", action="append", type=_variation, default=[],
+                       metavar="COMPONENT.NAME=RANGE",
+                       help="uniform within -30%%:+30%% or x0.5:x2 of the system's value, or "
+                            "within low:high (repeatable)")
+    sweep.add_argument("--param", action="append", type=parse_assignment, default=[],
+                       metavar="COMPONENT.NAME=VALUE", help="a fixed value for every run")
+    sweep.add_argument("--seed", type=int, default=1, help="of the sampling (default 1)")
+    where = sweep.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=int, default=os.cpu_count() or 1,
+                       help="worker processes of a local cluster (default: one per core)")
+    where.add_argument("--scheduler", metavar="ADDRESS",
+                       help="use the dask cluster at this scheduler address instead")
+    sweep.add_argument("--stop-time", type=float, help="default: the system's")
+    sweep.add_argument("--step", type=float, help="default: the system's")
+    sweep.add_argument("--algorithm", choices=("gauss-seidel", "jacobi"),
+                       default="gauss-seidel")
+    sweep.add_argument("--threshold", type=float, default=0.02,
+                       help="max horizontal error counted as tracking [m] (default 0.02)")
+    sweep.add_argument("--out", default="results/sweep", help="output folder")
+    sweep.set_defaults(run=_sweep)
 
     report = commands.add_parser("report", help="tracking metrics of a run -> metrics.json")
     report.add_argument("dir")

@@ -4,7 +4,33 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Mapping
 from pathlib import Path
+
+import numpy as np
+
+from auv_fmi.metrics import tracking_metrics
+
+TRUTH = ("W", "sigma_u", "sigma_v", "sigma_r", "sigma_w")  # plant parameters estimated
+MASSES = ("m_u", "m_v", "m_r", "m_w")
+
+
+def run_metrics(results: Mapping[str, np.ndarray], parameters: Mapping[str, object]
+                ) -> dict[str, float]:
+    """The metrics of ``auv-fmi report``: :func:`tracking_metrics`, the plant's true values
+    of what the controller estimates (``true_<name>``, from the run's parameter values;
+    W + sigma_w as one figure, the only identifiable one) and, for an adaptive controller,
+    the estimate errors ``error_<name>`` = mean estimate over the last 100 s - true value."""
+    metrics = tracking_metrics(results)
+    truth = {name: float(parameters[f"plant.{name}"]) for name in (*MASSES, *TRUTH)
+             if f"plant.{name}" in parameters}
+    if "W" in truth and "sigma_w" in truth:
+        truth["W_plus_sigma_w"] = truth["W"] + truth["sigma_w"]
+    metrics |= {f"true_{name}": value for name, value in truth.items()}
+    for name in (*MASSES, "sigma_u", "sigma_v", "sigma_r", "W_plus_sigma_w"):
+        if name in truth and f"mean_{name}_hat" in metrics:
+            metrics[f"error_{name}"] = metrics[f"mean_{name}_hat"] - truth[name]
+    return metrics
 
 
 def write_metrics(path: Path, metrics: dict[str, float]) -> Path:

@@ -105,3 +105,8 @@ def system(folder: Path, name: str, components: dict[str, str],
     path = folder / f"{name}.ssd"
     path.write_text(HEADER.format(components=parts, connections=links))
     return path
+
+
+def final_values(results, parameters) -> dict[str, float]:
+    """Sweep metrics for test systems: every recorded variable's last value."""
+    return {f"final_{name}": float(results[name][-1]) for name in results.names}

@@ -1,0 +1,145 @@
+"""What a sweep writes: ``runs.csv`` (one row per run), the summary tables (one per
+system) and the summary plot."""
+
+from __future__ import annotations
+
+import csv
+import math
+from pathlib import Path
+
+import numpy as np
+
+FIRST = ("system", "run", "status", "error", "worker", "fmu_loads", "wall_time")
+
+
+def write_runs(rows: list[dict], parameters: list[str], path: Path) -> Path:
+    """``runs.csv``: identification and outcome, the parameter values of the run, then
+    every metric (empty for a failed run; nan where a metric is undefined)."""
+    columns = [*FIRST, *parameters]
+    for row in rows:
+        columns += [key for key in row if key not in columns]
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with path.open("w", newline="", encoding="utf-8") as f:
+        writer = csv.DictWriter(f, columns, restval="")
+        writer.writeheader()
+        for row in rows:
+            writer.writerow({k: repr(v) if isinstance(v, float) else v for k, v in row.items()})
+    return path
+
+
+def read_runs(path: Path) -> list[dict]:
+    """Rows of a ``runs.csv``, numbers as floats (run as int), empty cells left out."""
+    rows = []
+    with path.open(newline="", encoding="utf-8") as f:
+        for raw in csv.DictReader(f):
+            row: dict = {}
+            for key, text in raw.items():
+                if text == "":
+                    continue
+                if key in ("system", "status", "error", "worker"):
+                    row[key] = text
+                elif key in ("run", "fmu_loads"):
+                    row[key] = int(text)
+                else:
+                    row[key] = float(text)
+            rows.append(row)
+    return rows
+
+
+def _by_system(rows: list[dict]) -> dict[str, list[dict]]:
+    groups: dict[str, list[dict]] = {}
+    for row in rows:
+        groups.setdefault(row["system"], []).append(row)
+    return groups
+
+
+def summary_tables(rows: list[dict], parameters: list[str], threshold: float = 0.02) -> str:
+    """Markdown: per system, the share of runs whose max horizontal error over [60, T] s
+    is below ``threshold`` (failed runs count as not below), its distribution, and the
+    worst run with its parameter values."""
+    parts = []
+    for system, group in _by_system(rows).items():
+        ok = [r for r in group if r["status"] == "ok"]
+        errors = np.array([r["horizontal_max"] for r in ok], dtype=float)
+        below = int(np.sum(errors < threshold))
+        lines = [f"### {system}", "", "| runs | failed | max horiz. error < "
+                 f"{threshold:g} m | median [m] | 95th percentile [m] | worst [m] |",
+                 "|---|---|---|---|---|---|"]
+        if errors.size and not np.all(np.isnan(errors)):
+            finite = errors[~np.isnan(errors)]
+            lines.append(f"| {len(group)} | {len(group) - len(ok)} | {below} of {len(group)} "
+                         f"({100 * below / len(group):.1f} %) | {np.median(finite):.4f} | "
+                         f"{np.percentile(finite, 95):.4f} | {finite.max():.4f} |")
+            worst = max(ok, key=lambda r: -math.inf if math.isnan(r["horizontal_max"])
+                        else r["horizontal_max"])
+            values = ", ".join(f"{p} = {worst[p]:.4g}" for p in parameters if p in worst)
+            lines += ["", f"Worst run: #{worst['run']} ({values}): max "
+                      f"{worst['horizontal_max']:.4f} m, RMS {worst['horizontal_rms']:.4f} m, "
+                      f"depth {worst['depth_max']:.5f} m."]
+        else:
+            lines.append(f"| {len(group)} | {len(group) - len(ok)} | 0 of {len(group)} | - | "
+                         "- | - |")
+        failures = [r for r in group if r["status"] != "ok"]
+        for r in failures[:5]:
+            lines.append(f"\nFailed run #{r['run']}: {r.get('error', '')}")
+        if len(failures) > 5:
+            lines.append(f"\n... and {len(failures) - 5} more failed runs (see runs.csv)")
+        parts.append("\n".join(lines))
+    return "\n\n".join(parts) + "\n"
+
+
+def plot_sweep(rows: list[dict], path: Path, threshold: float = 0.02) -> Path:
+    """Distribution of the max horizontal error per system, and the estimate errors of
+    the adaptive controllers (disturbances in N, masses in % of the true value)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    groups = _by_system(rows)
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
+    ax = axes[0]
+    for system, group in groups.items():
+        errors = np.sort([r["horizontal_max"] for r in group if r["status"] == "ok"
+                          and not math.isnan(r["horizontal_max"])])
+        if errors.size:
+            ax.step(errors, np.arange(1, errors.size + 1) / len(group), where="post",
+                    label=f"{Path(system).stem} ({errors.size} runs)")
+    ax.axvline(threshold, color="k", linestyle="--", linewidth=1,
+               label=f"{threshold:g} m")
+    ax.set_xscale("log")
+    ax.set_ylim(0.0, 1.02)
+    ax.set_xlabel("max horizontal error over [60, T] s [m]")
+    ax.set_ylabel("share of runs")
+    ax.set_title("tracking error, empirical CDF")
+    ax.legend(fontsize=8)
+    ax.grid(True, which="both", alpha=0.3)
+    panels = ((axes[1], ("sigma_u", "sigma_v", "W_plus_sigma_w"), "estimate - true [N]",
+               "disturbance estimates", 1.0),
+              (axes[2], ("m_u", "m_v", "m_r", "m_w"), "(estimate - true) / true [%]",
+               "mass estimates", 100.0))
+    for ax, names, label, title, scale in panels:
+        data, ticks = [], []
+        for system, group in groups.items():
+            for name in names:
+                values = [r[f"error_{name}"] * (scale / r[f"true_{name}"] if scale != 1.0
+                                                 else 1.0)
+                          for r in group if r["status"] == "ok" and f"error_{name}" in r]
+                if values:
+                    data.append(values)
+                    ticks.append(name.replace("_plus_", "+") + (
+                        f"\n{Path(system).stem}" if len(groups) > 1 else ""))
+        if data:
+            ax.boxplot(data)
+            ax.set_xticks(range(1, len(data) + 1), ticks, fontsize=8)
+            ax.axhline(0.0, color="k", linewidth=0.8)
+        else:
+            ax.text(0.5, 0.5, "no adaptive controller", ha="center", transform=ax.transAxes)
+        ax.set_ylabel(label)
+        ax.set_title(title + " (mean over the last 100 s)")
+        ax.grid(True, alpha=0.3)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path

@@ -1,0 +1,155 @@
+"""auv-fmi sweep on dask.distributed: the same numbers as auv-fmi run, one FMU load per
+worker, failed runs recorded without stopping the sweep, an interrupted sweep keeps its
+rows, and bad input is refused before any worker starts."""
+
+from __future__ import annotations
+
+import json
+import math
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from auv_fmi.sampling import parse_variation
+from auv_fmi.sweep import RunSettings, cluster, execute, ordered, plan
+from auv_fmi.sweep_report import read_runs
+from master import simulate
+from tests.fmu_tools import final_values, system
+
+AUV_FMI = str(Path(sys.executable).with_name("auv-fmi"))
+VARY = ["--vary", "plant.m_u=-30%:+30%", "--vary", "plant.delta_u=x0.5:x2",
+        "--vary", "controller.k_rho=1:2"]
+
+
+def auv_fmi(*args: str, cwd: Path, timeout: float = 600) -> subprocess.CompletedProcess:
+    done = subprocess.run([AUV_FMI, *args], cwd=cwd, capture_output=True, text=True,
+                          timeout=timeout)
+    assert done.returncode not in (134, 139, -6, -11), done.stderr
+    return done
+
+
+def same(a: float, b: float) -> bool:
+    return (math.isnan(a) and math.isnan(b)) or a == b
+
+
+def test_a_sweep_gives_what_auv_fmi_run_gives_one_by_one(paper_ssd, tmp_path):
+    done = auv_fmi("sweep", str(paper_ssd), "--samples", "3", *VARY, "--seed", "11",
+                   "--stop-time", "70", "--workers", "2", "--out", "sweep", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    rows = read_runs(tmp_path / "sweep" / "runs.csv")
+    assert [r["run"] for r in rows] == [0, 1, 2] and {r["status"] for r in rows} == {"ok"}
+    assert all(r["fmu_loads"] == 1 for r in rows)  # each worker loaded the FMUs once
+    assert len({r["worker"] for r in rows}) <= 2
+    for row in rows:
+        values = [f"{name}={row[name]!r}" for name in
+                  ("plant.m_u", "plant.delta_u", "controller.k_rho")]
+        single = auv_fmi("run", str(paper_ssd), "--stop-time", "70", "--out", f"r{row['run']}",
+                         *[a for v in values for a in ("--param", v)], cwd=tmp_path)
+        assert single.returncode == 0, single.stderr
+        metrics = json.loads((tmp_path / f"r{row['run']}" / "metrics.json").read_text())
+        assert len(metrics) > 30
+        for name, value in metrics.items():
+            assert same(row[name], math.nan if value is None else value), name
+    assert rows[0]["plant.m_u"] != rows[1]["plant.m_u"]
+    info = json.loads((tmp_path / "sweep" / "sweep.json").read_text())
+    assert info["seed"] == 11 and info["runs"] == 3
+    assert "| 3 | 0 |" in (tmp_path / "sweep" / "summary.md").read_text()
+    assert (tmp_path / "sweep" / "sweep.png").stat().st_size > 10_000
+
+
+def test_systems_are_compared_on_the_same_parameter_sets(paper_ssd, tmp_path):
+    lospid = paper_ssd.with_name("paper_lospid.ssd")
+    lospid.write_text((Path(__file__).parents[1] / "systems" / "paper_lospid.ssd").read_text())
+    done = auv_fmi("sweep", "--system", str(paper_ssd), "--system", str(lospid),
+                   "--samples", "2", "--vary", "plant.m_u=-30%:+30%", "--stop-time", "61",
+                   "--out", "compare", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    rows = read_runs(tmp_path / "compare" / "runs.csv")
+    assert [(Path(r["system"]).name, r["run"]) for r in rows] == [
+        ("paper.ssd", 0), ("paper.ssd", 1), ("paper_lospid.ssd", 0), ("paper_lospid.ssd", 1)]
+    assert [r["plant.m_u"] for r in rows[:2]] == [r["plant.m_u"] for r in rows[2:]]
+    assert "error_sigma_u" in rows[0] and "error_sigma_u" not in rows[2]  # LOS+PID: none
+    tables = (tmp_path / "compare" / "summary.md").read_text()
+    assert f"### {paper_ssd}" in tables and f"### {lospid}" in tables
+    assert done.stdout.count("| runs | failed |") == 2
+
+
+def test_failed_runs_are_rows_and_the_sweep_goes_on(lab):
+    """fail_at < 1 s: the plain pythonfmu FMU dies (fmi2Fatal) in that run; the worker
+    loads a fresh copy for its next run. m_v <= 0 style errors: see the CLI test below."""
+    ssd = system(lab, "sweep_fatal", {"a": "FirstOrder.fmu", "x": "Fatal.fmu"})
+    sweep = plan([ssd], [parse_variation("x.fail_at=0.2:1.8")], 8, seed=3,
+                 settings=RunSettings())
+    with cluster(1, None) as client:
+        rows = ordered(sweep, list(execute(sweep, client, final_values)))
+    fresh = simulate(ssd)
+    assert [r["run"] for r in rows] == list(range(8))
+    fatal = [r for r in rows if r["x.fail_at"] < 1.0 - 1e-9]
+    fine = [r for r in rows if r["x.fail_at"] >= 1.0]
+    assert fatal and fine
+    for r in fatal:
+        assert r["status"] == "failed" and "with fmi2Fatal" in r["error"]
+        assert "unguarded bug in the model" in r["error"]
+    for r in fine:
+        assert r["status"] == "ok" and r["final_x.y"] == fresh["x.y"][-1]
+        assert r["final_a.y"] == fresh["a.y"][-1]
+    assert max(r["fmu_loads"] for r in rows) == 1 + sum(
+        1 for r in rows[:-1] if r in fatal)  # one fresh load after each dead instance
+
+
+def test_invalid_sampled_values_fail_their_runs_only(paper_ssd, tmp_path):
+    done = auv_fmi("sweep", str(paper_ssd), "--samples", "4", "--seed", "2",
+                   "--vary", "plant.m_v=-200:400", "--stop-time", "61", "--out", "bad",
+                   cwd=tmp_path)
+    rows = read_runs(tmp_path / "bad" / "runs.csv")
+    assert len(rows) == 4
+    negative = [r for r in rows if r["plant.m_v"] <= 0]
+    assert negative and len(negative) < 4
+    for r in rows:
+        if r["plant.m_v"] <= 0:
+            assert r["status"] == "failed"
+            assert f"parameter m_v = {r['plant.m_v']!r} must be > 0" in r["error"]
+        else:
+            assert r["status"] == "ok" and r["horizontal_max"] > 0
+    assert done.returncode == 0 and f"{len(negative)} failed" in done.stdout
+
+
+@pytest.mark.parametrize(("args", "words"), [
+    (["--vary", "plant.nope=0:1"], "the system has no parameter plant.nope"),
+    (["--vary", "plant.m_u=30%"], "RANGE must be -30%:+30%, x0.5:x2 or low:high"),
+    (["--vary", "plant.delta_r=x0.5:x2"], "plant.delta_r is 0 in the system"),
+    (["--vary", "plant.x=0:1"], "the system has no parameter plant.x"),
+    (["--vary", "plant.m_u=0:1", "--param", "plant.nope=1"], "component plant has no "
+                                                               "variable 'nope'"),
+    (["--vary", "plant.m_u=0:1", "--workers", "0"], "--workers 0: must be >= 1"),
+])
+def test_bad_input_is_refused_before_any_run(paper_ssd, tmp_path, args, words):
+    done = auv_fmi("sweep", str(paper_ssd), "--samples", "2", *args, "--out", "x",
+                   cwd=tmp_path)
+    assert done.returncode == 2 and words in done.stderr, done.stderr
+    assert not (tmp_path / "x" / "runs.csv").exists()
+
+
+def test_a_system_that_is_not_an_auv_is_refused(lab, tmp_path):
+    ssd = system(lab, "sweep_plain", {"a": "FirstOrder.fmu"})
+    done = auv_fmi("sweep", str(ssd), "--samples", "2", "--vary", "a.a=1:2", cwd=tmp_path)
+    assert done.returncode == 2
+    assert f"{ssd} is not an AUV system: it has no output plant.x" in done.stderr
+
+
+def test_an_interrupted_sweep_keeps_the_runs_it_finished(paper_ssd, tmp_path):
+    sweep = subprocess.Popen([AUV_FMI, "sweep", str(paper_ssd), "--samples", "6",
+                              "--vary", "plant.m_u=-30%:+30%", "--out", "stopped"],
+                             cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                             text=True)
+    time.sleep(15)
+    sweep.send_signal(signal.SIGINT)
+    _, stderr = sweep.communicate(timeout=120)
+    assert sweep.returncode == 130, stderr
+    rows = read_runs(tmp_path / "stopped" / "runs.csv")
+    assert f"interrupted after {len(rows)} of 6 runs" in stderr
+    assert len(rows) < 6 and all(r["status"] == "ok" for r in rows)
