@@ -6,7 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test bench fmus lint clean
+.PHONY: demo test bench bench-sweep fmus lint clean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -29,6 +29,10 @@ test: fmus
 # figures, not pass/fail: see docs/performance.md
 bench: fmus
 	$(BIN)/python benchmarks/bench.py
+
+# auv-fmi sweep on 1 and 2 workers: see docs/sweep.md
+bench-sweep: fmus
+	$(BIN)/python benchmarks/sweep_scaling.py
 
 lint: $(STAMP)
 	$(BIN)/ruff check .

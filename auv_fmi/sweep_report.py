@@ -53,10 +53,19 @@ def _by_system(rows: list[dict]) -> dict[str, list[dict]]:
     return groups
 
 
+def rank_correlation(x: np.ndarray, y: np.ndarray) -> float:
+    """Spearman's rank correlation (no ties expected: continuous draws and errors)."""
+    if x.size < 3:
+        return math.nan
+    rx, ry = np.argsort(np.argsort(x)), np.argsort(np.argsort(y))
+    return float(np.corrcoef(rx, ry)[0, 1])
+
+
 def summary_tables(rows: list[dict], parameters: list[str], threshold: float = 0.02) -> str:
     """Markdown: per system, the share of runs whose max horizontal error over [60, T] s
-    is below ``threshold`` (failed runs count as not below), its distribution, and the
-    worst run with its parameter values."""
+    is below ``threshold`` (failed runs count as not below), its distribution, the worst
+    run with its parameter values, and the rank correlation of the error with each
+    parameter (which one drives it)."""
     parts = []
     for system, group in _by_system(rows).items():
         ok = [r for r in group if r["status"] == "ok"]
@@ -76,6 +85,16 @@ def summary_tables(rows: list[dict], parameters: list[str], threshold: float = 0
             lines += ["", f"Worst run: #{worst['run']} ({values}): max "
                       f"{worst['horizontal_max']:.4f} m, RMS {worst['horizontal_rms']:.4f} m, "
                       f"depth {worst['depth_max']:.5f} m."]
+            usable = [r for r in ok if not math.isnan(r["horizontal_max"])]
+            varied = [p for p in parameters if all(p in r for r in usable)
+                      and len({r[p] for r in usable}) > 1]
+            if len(usable) >= 3 and varied:
+                error = np.array([r["horizontal_max"] for r in usable])
+                lines += ["", "| rank correlation with the max error | " +
+                          " | ".join(varied) + " |", "|---|" + "---|" * len(varied),
+                          "| Spearman | " + " | ".join(
+                              f"{rank_correlation(np.array([r[p] for r in usable]), error):+.2f}"
+                              for p in varied) + " |"]
         else:
             lines.append(f"| {len(group)} | {len(group) - len(ok)} | 0 of {len(group)} | - | "
                          "- | - |")

@@ -153,3 +153,28 @@ def test_an_interrupted_sweep_keeps_the_runs_it_finished(paper_ssd, tmp_path):
     rows = read_runs(tmp_path / "stopped" / "runs.csv")
     assert f"interrupted after {len(rows)} of 6 runs" in stderr
     assert len(rows) < 6 and all(r["status"] == "ok" for r in rows)
+
+
+def test_an_existing_cluster_is_used_through_its_scheduler_address(paper_ssd, tmp_path):
+    """The FMUs travel inside the broadcast .ssp archive: the workers (started here, with
+    their own working folder) need no access to the system's files."""
+    from distributed import LocalCluster
+
+    with LocalCluster(n_workers=1, threads_per_worker=1, dashboard_address=None,
+                      local_directory=str(tmp_path / "workers")) as existing:
+        done = auv_fmi("sweep", str(paper_ssd), "--samples", "2", "--vary",
+                       "plant.m_u=-30%:+30%", "--stop-time", "61", "--scheduler",
+                       existing.scheduler_address, "--out", "remote", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert f"on {existing.scheduler_address}" in done.stdout
+    rows = read_runs(tmp_path / "remote" / "runs.csv")
+    assert [r["status"] for r in rows] == ["ok", "ok"] and rows[1]["fmu_loads"] == 1
+
+
+def test_a_scheduler_that_does_not_answer(paper_ssd, tmp_path, monkeypatch):
+    monkeypatch.setenv("DASK_DISTRIBUTED__COMM__TIMEOUTS__CONNECT", "2s")
+    done = auv_fmi("sweep", str(paper_ssd), "--samples", "2", "--vary", "plant.m_u=0:1",
+                   "--scheduler", "tcp://127.0.0.1:1", "--out", "nowhere", cwd=tmp_path)
+    assert done.returncode == 1
+    assert ("auv-fmi sweep: cannot use the cluster (tcp://127.0.0.1:1): Timed out trying "
+            "to connect to tcp://127.0.0.1:1 after 2 s") in done.stderr

@@ -1,0 +1,66 @@
+"""runs.csv round trip, the per-system summary tables and the summary plot."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from auv_fmi.sweep_report import (
+    plot_sweep,
+    rank_correlation,
+    read_runs,
+    summary_tables,
+    write_runs,
+)
+
+
+def rows_of(system: str, errors: list[float], failed: int = 0) -> list[dict]:
+    rows = [{"system": system, "run": i, "status": "ok", "error": "", "worker": "0",
+             "fmu_loads": 1, "wall_time": 1.0, "plant.m_u": 100.0 + 10 * i,
+             "horizontal_max": e, "horizontal_rms": e / 2, "depth_max": 1e-4,
+             "settle_time": math.nan, "error_sigma_u": 0.1 * i, "true_sigma_u": 10.0,
+             "error_m_u": -2.0, "true_m_u": 100.0 + 10 * i}
+            for i, e in enumerate(errors)]
+    rows += [{"system": system, "run": len(errors) + k, "status": "failed",
+              "error": "component plant: boom", "worker": "1", "fmu_loads": 1,
+              "wall_time": 0.1, "plant.m_u": -1.0} for k in range(failed)]
+    return rows
+
+
+def test_runs_csv_round_trip_is_exact(tmp_path):
+    rows = rows_of("a.ssd", [0.1 / 3, 0.002, 0.05], failed=1)
+    path = write_runs(rows, ["plant.m_u"], tmp_path / "runs.csv")
+    back = read_runs(path)
+    assert back[0]["horizontal_max"] == 0.1 / 3  # repr: every bit of the double
+    assert math.isnan(back[0]["settle_time"])
+    assert back[3]["status"] == "failed" and "horizontal_max" not in back[3]
+    assert back[3]["error"] == "component plant: boom"
+    assert path.read_text().splitlines()[0].startswith(
+        "system,run,status,error,worker,fmu_loads,wall_time,plant.m_u,horizontal_max")
+
+
+def test_summary_counts_failed_runs_as_not_tracking_and_names_the_worst():
+    rows = rows_of("a.ssd", [0.005, 0.01, 0.015, 0.03], failed=1) + rows_of("b.ssd", [0.5])
+    text = summary_tables(rows, ["plant.m_u"], threshold=0.02)
+    a, b = text.split("### b.ssd")
+    assert "| 5 | 1 | 3 of 5 (60.0 %) | 0.0125 |" in a
+    assert "Worst run: #3 (plant.m_u = 130): max 0.0300 m" in a
+    assert "Failed run #4: component plant: boom" in a
+    assert "| 1 | 0 | 0 of 1 (0.0 %) |" in b
+    assert "| Spearman | +1.00 |" in a  # the error grows with m_u in these rows
+
+
+def test_rank_correlation():
+    x = np.arange(10.0)
+    assert rank_correlation(x, x**3) == pytest.approx(1.0)
+    assert rank_correlation(x, -np.exp(x)) == pytest.approx(-1.0)
+    assert abs(rank_correlation(x, np.array([3, 9, 0, 5, 1, 8, 2, 7, 4, 6.0]))) < 0.3
+    assert math.isnan(rank_correlation(x[:2], x[:2]))
+
+
+def test_plot_is_written(tmp_path):
+    rows = rows_of("a.ssd", [0.01, 0.03, 0.005]) + rows_of("b.ssd", [0.5, 0.2])
+    path = plot_sweep(rows, tmp_path / "sweep.png")
+    assert path.stat().st_size > 20_000
