@@ -1,5 +1,6 @@
-"""The co-simulation: instantiate, initialise, step with Jacobi or Gauss-Seidel, record,
-and always terminate and free. Knows nothing about the models it runs."""
+"""One co-simulation run of loaded instances: instantiate (unless reset for this run),
+initialise, step with Jacobi or Gauss-Seidel, record, terminate; ``close`` frees them.
+Knows nothing about the models it runs. :mod:`master.runner` loads and reuses them."""
 
 from __future__ import annotations
 
