@@ -17,6 +17,7 @@ import shutil
 import tempfile
 import threading
 import time
+import uuid
 from collections.abc import Callable, Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field
@@ -170,6 +171,7 @@ def execute(sweep: SweepPlan, client: Client, metrics: Metrics = run_metrics
     iterating are cancelled."""
     client.register_plugin(RunnerCache(), name=PLUGIN)
     futures = {}
+    token = uuid.uuid4().hex[:8]  # task keys unique to this sweep on a shared cluster
     with tempfile.TemporaryDirectory(prefix="auv_fmi_sweep_") as folder:
         for s, system in enumerate(sweep.systems):
             archive = archive_of(system, Path(folder))
@@ -177,7 +179,7 @@ def execute(sweep: SweepPlan, client: Client, metrics: Metrics = run_metrics
             shared = client.scatter(archive, broadcast=True)
             for i, parameters in enumerate(sweep.parameter_sets[system]):
                 future = client.submit(run_on_worker, digest, shared, sweep.settings,
-                                       parameters, metrics, key=f"auv-fmi-run-{digest}-{s}-{i}",
+                                       parameters, metrics, key=f"auv-fmi-run-{token}-{s}-{i}",
                                        pure=False)
                 futures[future] = (system, i)
     try:

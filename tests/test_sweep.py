@@ -178,3 +178,32 @@ def test_a_scheduler_that_does_not_answer(paper_ssd, tmp_path, monkeypatch):
     assert done.returncode == 1
     assert ("auv-fmi sweep: cannot use the cluster (tcp://127.0.0.1:1): Timed out trying "
             "to connect to tcp://127.0.0.1:1 after 2 s") in done.stderr
+
+
+def test_two_sweeps_at_once_on_one_cluster_keep_their_own_results(lab):
+    """Same system, same settings, same run indices, different values: the task keys
+    must not collide, or one sweep would get the other's results."""
+    import threading
+
+    from distributed import Client, LocalCluster
+
+    ssd = system(lab, "sweep_shared", {"a": "FirstOrder.fmu"})
+    sweeps = [plan([ssd], [parse_variation(f"a.x0={lo}:{lo + 1}")], 4, seed=5)
+              for lo in (0.0, 10.0)]
+    rows: dict[int, list[dict]] = {}
+    with LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=None) as shared:
+
+        def sweep_on_its_client(k: int) -> None:
+            with Client(shared.scheduler_address) as client:
+                rows[k] = list(execute(sweeps[k], client, final_values))
+
+        threads = [threading.Thread(target=sweep_on_its_client, args=(k,)) for k in (0, 1)]
+        for thread in threads:
+            thread.start()
+        for thread in threads:
+            thread.join(timeout=300)
+    for k, lo in ((0, 0.0), (1, 10.0)):
+        assert len(rows[k]) == 4
+        for row in rows[k]:
+            assert lo <= row["a.x0"] <= lo + 1 and row["status"] == "ok"
+            assert row["final_a.y"] == pytest.approx(row["a.x0"] * math.exp(-1.0), rel=1e-12)
