@@ -64,7 +64,7 @@ def _run_in_process(args: argparse.Namespace, out: Path) -> int:
     write_csv(out / "results.csv", results)
     truth = {f"plant.{k}": v for k, v in (vars(scenario.vehicle) | vars(
         scenario.disturbance)).items()}
-    _write_run_info(out, {"system": "in-process", "algorithm": "in-process",
+    _write_info(out / "run.json", {"system": "in-process", "algorithm": "in-process",
                           "stop_time": scenario.stop_time, "step": scenario.step,
                           "parameters": truth})
     print(f"in-process closed loop: {scenario.stop_time:g} s at {scenario.step:g} s, "
@@ -72,9 +72,10 @@ def _run_in_process(args: argparse.Namespace, out: Path) -> int:
     return _report(out)
 
 
-def _write_run_info(out: Path, info: dict) -> None:
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "run.json").write_text(json.dumps(info, indent=2, default=str) + "\n")
+def _write_info(path: Path, info: dict) -> None:
+    """``run.json`` or ``sweep.json``: how the results were made."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(info, indent=2, default=str) + "\n")
 
 
 def _run(args: argparse.Namespace) -> int:
@@ -115,7 +116,7 @@ def _run(args: argparse.Namespace) -> int:
         return _fail("run", MasterError(f"{error.args[0]}{kept}"))
     bar.close()
     info = results.info
-    _write_run_info(out, info)
+    _write_info(out / "run.json", info)
     wall = time.monotonic() - began
     how = info["algorithm"]
     if how == "gauss-seidel":
@@ -166,16 +167,14 @@ def _report(out: Path) -> int:
 
 def _plot(args: argparse.Namespace) -> int:
     from auv_fmi.plots import plot_all
-    from auv_fmi.report import TRUTH
+    from auv_fmi.report import true_values
 
     out = Path(args.dir)
     try:
         results, parameters = _load(out)
     except (FileNotFoundError, KeyError) as error:
         return _fail("plot", error, 2)
-    truth = {name: parameters[f"plant.{name}"] for name in TRUTH if f"plant.{name}" in
-             parameters}
-    for path in plot_all(results, truth, out):
+    for path in plot_all(results, true_values(parameters), out):
         print(f"wrote {path}")
     return 0
 
@@ -227,9 +226,9 @@ def _sweep(args: argparse.Namespace) -> int:
     out.mkdir(parents=True, exist_ok=True)
     names = list(dict.fromkeys([*(v.name for v in plan.variations), *plan.fixed]))
     total = len(systems) * args.samples
-    state = {"failed": 0}
+    failed = 0
     bar = ProgressBar(delay=0.0, describe=lambda done, _, runs: (
-        f"{done:.0f}/{runs:.0f} runs, {state['failed']} failed"))
+        f"{done:.0f}/{runs:.0f} runs, {failed} failed"))
     rows: list[dict] = []
     began = time.monotonic()
     where = args.scheduler or f"a local cluster of {args.workers} worker processes"
@@ -240,7 +239,7 @@ def _sweep(args: argparse.Namespace) -> int:
         with sweeping.cluster(args.workers, args.scheduler) as client:
             for row in sweeping.execute(plan, client):
                 rows.append(row)
-                state["failed"] += row["status"] != "ok"
+                failed += row["status"] != "ok"
                 bar(len(rows), 0, total, force=True)
     except KeyboardInterrupt:
         interrupted = True
@@ -256,7 +255,7 @@ def _sweep(args: argparse.Namespace) -> int:
             "vary": [v.text for v in plan.variations], "fixed": plan.fixed,
             "settings": vars(settings), "cluster": where, "runs": len(rows),
             "wall_time": wall}
-    (out / "sweep.json").write_text(json.dumps(info, indent=2) + "\n")
+    _write_info(out / "sweep.json", info)
     if interrupted:
         print(f"auv-fmi sweep: interrupted after {len(rows)} of {total} runs; they are in "
               f"{csv}", file=sys.stderr)
@@ -265,9 +264,9 @@ def _sweep(args: argparse.Namespace) -> int:
     (out / "summary.md").write_text(tables)
     plot = plot_sweep(rows, out / "sweep.png", args.threshold)
     print(tables, end="")
-    print(f"{len(rows)} runs in {wall:.1f} s wall, {state['failed']} failed; wrote {csv}, "
+    print(f"{len(rows)} runs in {wall:.1f} s wall, {failed} failed; wrote {csv}, "
           f"{out / 'summary.md'}, {plot}")
-    return 1 if rows and state["failed"] == len(rows) else 0
+    return 1 if rows and failed == len(rows) else 0
 
 
 def _ablation(args: argparse.Namespace) -> int:

@@ -15,6 +15,13 @@ TRUTH = ("W", "sigma_u", "sigma_v", "sigma_r", "sigma_w")  # plant parameters es
 MASSES = ("m_u", "m_v", "m_r", "m_w")
 
 
+def true_values(parameters: Mapping[str, object]) -> dict[str, float]:
+    """The plant's masses and the W, sigma_* that the controller estimates, from a run's
+    parameter values ({"plant.m_u": ...}), where present."""
+    return {name: float(parameters[f"plant.{name}"]) for name in (*MASSES, *TRUTH)
+            if f"plant.{name}" in parameters}
+
+
 def run_metrics(results: Mapping[str, np.ndarray], parameters: Mapping[str, object]
                 ) -> dict[str, float]:
     """The metrics of ``auv-fmi report``: :func:`tracking_metrics`, the plant's true values
@@ -22,8 +29,7 @@ def run_metrics(results: Mapping[str, np.ndarray], parameters: Mapping[str, obje
     W + sigma_w as one figure, the only identifiable one) and, for an adaptive controller,
     the estimate errors ``error_<name>`` = mean estimate over the last 100 s - true value."""
     metrics = tracking_metrics(results)
-    truth = {name: float(parameters[f"plant.{name}"]) for name in (*MASSES, *TRUTH)
-             if f"plant.{name}" in parameters}
+    truth = true_values(parameters)
     if "W" in truth and "sigma_w" in truth:
         truth["W_plus_sigma_w"] = truth["W"] + truth["sigma_w"]
     metrics |= {f"true_{name}": value for name, value in truth.items()}

@@ -69,27 +69,24 @@ def summary_tables(rows: list[dict], parameters: list[str], threshold: float = 0
     parts = []
     for system, group in _by_system(rows).items():
         ok = [r for r in group if r["status"] == "ok"]
-        errors = np.array([r["horizontal_max"] for r in ok], dtype=float)
-        below = int(np.sum(errors < threshold))
+        usable = [r for r in ok if not math.isnan(r["horizontal_max"])]
         lines = [f"### {system}", "", "| runs | failed | max horiz. error < "
                  f"{threshold:g} m | median [m] | 95th percentile [m] | worst [m] |",
                  "|---|---|---|---|---|---|"]
-        if errors.size and not np.all(np.isnan(errors)):
-            finite = errors[~np.isnan(errors)]
+        if usable:
+            error = np.array([r["horizontal_max"] for r in usable])
+            below = int(np.sum(error < threshold))
             lines.append(f"| {len(group)} | {len(group) - len(ok)} | {below} of {len(group)} "
-                         f"({100 * below / len(group):.1f} %) | {np.median(finite):.4f} | "
-                         f"{np.percentile(finite, 95):.4f} | {finite.max():.4f} |")
-            worst = max(ok, key=lambda r: -math.inf if math.isnan(r["horizontal_max"])
-                        else r["horizontal_max"])
+                         f"({100 * below / len(group):.1f} %) | {np.median(error):.4f} | "
+                         f"{np.percentile(error, 95):.4f} | {error.max():.4f} |")
+            worst = usable[int(np.argmax(error))]
             values = ", ".join(f"{p} = {worst[p]:.4g}" for p in parameters if p in worst)
             lines += ["", f"Worst run: #{worst['run']} ({values}): max "
                       f"{worst['horizontal_max']:.4f} m, RMS {worst['horizontal_rms']:.4f} m, "
                       f"depth {worst['depth_max']:.5f} m."]
-            usable = [r for r in ok if not math.isnan(r["horizontal_max"])]
             varied = [p for p in parameters if all(p in r for r in usable)
                       and len({r[p] for r in usable}) > 1]
             if len(usable) >= 3 and varied:
-                error = np.array([r["horizontal_max"] for r in usable])
                 lines += ["", "| rank correlation with the max error | " +
                           " | ".join(varied) + " |", "|---|" + "---|" * len(varied),
                           "| Spearman | " + " | ".join(
@@ -134,15 +131,15 @@ def plot_sweep(rows: list[dict], path: Path, threshold: float = 0.02) -> Path:
     ax.legend(fontsize=8)
     ax.grid(True, which="both", alpha=0.3)
     panels = ((axes[1], ("sigma_u", "sigma_v", "W_plus_sigma_w"), "estimate - true [N]",
-               "disturbance estimates", 1.0),
+               "disturbance estimates", False),
               (axes[2], ("m_u", "m_v", "m_r", "m_w"), "(estimate - true) / true [%]",
-               "mass estimates", 100.0))
-    for ax, names, label, title, scale in panels:
+               "mass estimates", True))
+    for ax, names, label, title, relative in panels:
         data, ticks = [], []
         for system, group in groups.items():
             for name in names:
-                values = [r[f"error_{name}"] * (scale / r[f"true_{name}"] if scale != 1.0
-                                                 else 1.0)
+                values = [100 * r[f"error_{name}"] / r[f"true_{name}"] if relative
+                          else r[f"error_{name}"]
                           for r in group if r["status"] == "ok" and f"error_{name}" in r]
                 if values:
                     data.append(values)

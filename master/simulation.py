@@ -300,15 +300,13 @@ def default_record(checked: CheckedSystem) -> list[Endpoint]:
             for v in variables.values() if v.causality == "output" and v.type in NUMERIC]
 
 
-def effective_parameters(checked: CheckedSystem,
-                         bindings: dict[str, dict[str, object]] | None = None
+def effective_parameters(checked: CheckedSystem, bindings: dict[str, dict[str, object]]
                          ) -> dict[str, object]:
-    """Every parameter's value in the run: its binding (default: the system's), else its
-    start value."""
+    """Every parameter's value in a run with these per-component ``bindings``: its
+    binding, else its start value."""
     values: dict[str, object] = {}
     for name, variables in checked.variables.items():
-        bound = (checked.system.components[name].parameters if bindings is None
-                 else bindings[name])
+        bound = bindings[name]
         for v in variables.values():
             if v.causality == "parameter":
                 value = bound.get(v.name, v.start)

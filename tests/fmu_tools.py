@@ -4,6 +4,8 @@ status codes instead of exceptions, and the FMU's log messages."""
 from __future__ import annotations
 
 import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 from fmpy import extract, read_model_description
@@ -110,3 +112,15 @@ def system(folder: Path, name: str, components: dict[str, str],
 def final_values(results, parameters) -> dict[str, float]:
     """Sweep metrics for test systems: every recorded variable's last value."""
     return {f"final_{name}": float(results[name][-1]) for name in results.names}
+
+
+AUV_FMI = str(Path(sys.executable).with_name("auv-fmi"))
+CRASHES = (134, 139, -6, -11)  # SIGABRT, SIGSEGV, as exit code or as signal
+
+
+def auv_fmi(*args: str, cwd: Path, timeout: float = 600) -> subprocess.CompletedProcess:
+    """Run the ``auv-fmi`` console script of this environment; it must never crash."""
+    done = subprocess.run([AUV_FMI, *args], cwd=cwd, capture_output=True, text=True,
+                          timeout=timeout)
+    assert done.returncode not in CRASHES, done.stderr
+    return done

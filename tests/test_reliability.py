@@ -7,7 +7,6 @@ from __future__ import annotations
 import csv
 import signal
 import subprocess
-import sys
 import time
 import zipfile
 from pathlib import Path
@@ -15,15 +14,12 @@ from pathlib import Path
 import pytest
 
 from auv_fmi.build import build_c_fmu, have_c_toolchain
-from tests.fmu_tools import system
+from tests.fmu_tools import AUV_FMI, auv_fmi, system
 
 DATA = Path(__file__).parent / "data"
 ROOT = Path(__file__).resolve().parent.parent
-AUV_FMI = str(Path(sys.executable).with_name("auv-fmi"))
 def run(*args: str, cwd: Path, timeout: float = 300) -> subprocess.CompletedProcess:
-    done = subprocess.run([AUV_FMI, "run", *args], cwd=cwd, capture_output=True, text=True,
-                          timeout=timeout)
-    assert done.returncode not in (134, 139, -6, -11), done.stderr  # never a crash
+    done = auv_fmi("run", *args, cwd=cwd, timeout=timeout)  # never a crash
     # no traceback of our own code (an FMU's log may carry the model's traceback)
     assert f'File "{ROOT}' not in done.stderr, done.stderr
     assert "Traceback" not in (done.stderr.splitlines() or [""])[-1]
@@ -266,11 +262,9 @@ def test_13_entity_bomb_and_external_entities_are_refused(tmp_path, text, kind):
 
 def test_fmu_log_messages_reach_python_logging(lab):
     ssd = system(lab, "logged", {"a": "FirstOrder.fmu", "f": "Faults.fmu"})
-    done = subprocess.run([AUV_FMI, "-v", "run", str(ssd), "--param", "f.mode=3", "--param",
-                           "f.fail_at=0.5", "--out", "outlog"], cwd=lab, capture_output=True,
-                          text=True)
+    done = auv_fmi("-v", "run", str(ssd), "--param", "f.mode=3", "--param", "f.fail_at=0.5",
+                   "--out", "outlog", cwd=lab)
     assert "WARNING master.fmu.f: [f] step at t = 0.5 s discarded" in done.stderr
-    quiet = subprocess.run([AUV_FMI, "-q", "run", str(ssd), "--param", "f.mode=3", "--param",
-                            "f.fail_at=0.5", "--out", "outlog"], cwd=lab, capture_output=True,
-                           text=True)
+    quiet = auv_fmi("-q", "run", str(ssd), "--param", "f.mode=3", "--param", "f.fail_at=0.5",
+                    "--out", "outlog", cwd=lab)
     assert "master.fmu.f" not in quiet.stderr and quiet.returncode == 1

@@ -8,7 +8,6 @@ import json
 import math
 import signal
 import subprocess
-import sys
 import time
 from pathlib import Path
 
@@ -18,18 +17,10 @@ from auv_fmi.sampling import parse_variation
 from auv_fmi.sweep import RunSettings, cluster, execute, ordered, plan
 from auv_fmi.sweep_report import read_runs
 from master import simulate
-from tests.fmu_tools import final_values, system
+from tests.fmu_tools import AUV_FMI, auv_fmi, final_values, system
 
-AUV_FMI = str(Path(sys.executable).with_name("auv-fmi"))
 VARY = ["--vary", "plant.m_u=-30%:+30%", "--vary", "plant.delta_u=x0.5:x2",
         "--vary", "controller.k_rho=1:2"]
-
-
-def auv_fmi(*args: str, cwd: Path, timeout: float = 600) -> subprocess.CompletedProcess:
-    done = subprocess.run([AUV_FMI, *args], cwd=cwd, capture_output=True, text=True,
-                          timeout=timeout)
-    assert done.returncode not in (134, 139, -6, -11), done.stderr
-    return done
 
 
 def same(a: float, b: float) -> bool:
