@@ -151,25 +151,25 @@
     <ScalarVariable name="h_max" valueReference="30" causality="parameter" variability="fixed" description="largest internal RK4 step [s]" initial="exact">
       <Real unit="s" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_u" valueReference="31" causality="input" variability="continuous" description="surge thrust [N]" initial="exact">
+    <ScalarVariable name="tau_u" valueReference="31" causality="input" variability="continuous" description="surge thrust [N]">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_r" valueReference="32" causality="input" variability="continuous" description="yaw moment [N m]" initial="exact">
+    <ScalarVariable name="tau_r" valueReference="32" causality="input" variability="continuous" description="yaw moment [N m]">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_w" valueReference="33" causality="input" variability="continuous" description="heave thrust [N], z positive down" initial="exact">
+    <ScalarVariable name="tau_w" valueReference="33" causality="input" variability="continuous" description="heave thrust [N], z positive down">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ext_u" valueReference="34" causality="input" variability="continuous" description="external surge force, body frame [N]" initial="exact">
+    <ScalarVariable name="ext_u" valueReference="34" causality="input" variability="continuous" description="external surge force, body frame [N]">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ext_v" valueReference="35" causality="input" variability="continuous" description="external sway force, body frame [N]" initial="exact">
+    <ScalarVariable name="ext_v" valueReference="35" causality="input" variability="continuous" description="external sway force, body frame [N]">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ext_r" valueReference="36" causality="input" variability="continuous" description="external yaw moment [N m]" initial="exact">
+    <ScalarVariable name="ext_r" valueReference="36" causality="input" variability="continuous" description="external yaw moment [N m]">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ext_w" valueReference="37" causality="input" variability="continuous" description="external heave force, body frame [N]" initial="exact">
+    <ScalarVariable name="ext_w" valueReference="37" causality="input" variability="continuous" description="external heave force, body frame [N]">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="x" valueReference="38" causality="output" variability="continuous" description="world x position [m]" initial="exact">
