@@ -1,5 +1,7 @@
 """Build the project's FMUs with pythonfmu, then post-process them: units in
-modelDescription.xml (auv_fmi.units) and the status bridge in front of pythonfmu's binary.
+modelDescription.xml (auv_fmi.units), the status bridge in front of pythonfmu's binary,
+and resources/python_host.cfg, the Python this build ran in, which the bridge starts in a
+native host (fmu_common/python_host.c).
 
 Each FMU is built by pythonfmu's own command line in a child process, so that the slave
 modules imported while building do not stay in this interpreter, where a later FMU load
@@ -10,8 +12,10 @@ from __future__ import annotations
 
 import logging
 import shutil
+import site
 import subprocess
 import sys
+import sysconfig
 import tempfile
 import zipfile
 from dataclasses import dataclass
@@ -25,8 +29,9 @@ log = logging.getLogger(__name__)
 
 ROOT = Path(__file__).resolve().parent.parent
 COMMON = ROOT / "fmu_common"
-BRIDGE_SOURCE = COMMON / "status_bridge.c"
+BRIDGE_SOURCES = (COMMON / "status_bridge.c", COMMON / "python_host.c")
 BRIDGE_INNER = "pythonfmu-export.so"  # must match INNER_NAME in status_bridge.c
+PYTHON_HOST_CONFIG = "python_host.cfg"  # must match PYTHON_HOST_CONFIG in python_host.h
 
 
 @dataclass(frozen=True)
@@ -81,26 +86,77 @@ def build_pythonfmu(spec: FmuSpec, out: Path, options: tuple[str, ...] = ()) -> 
 
 
 def compile_bridge(workdir: Path) -> Path | None:
-    """Compile status_bridge.c for this platform; None if that is not possible here."""
+    """Compile the status bridge for this platform and this Python's headers; None if
+    that is not possible here."""
     compiler = shutil.which("cc") or shutil.which("gcc")
     if not sys.platform.startswith("linux") or compiler is None:
         log.warning("no C compiler (or not Linux): FMUs are built without the status bridge; "
-                    "their errors show as fmi2Discard instead of fmi2Error")
+                    "their errors show as fmi2Discard instead of fmi2Error, and a native "
+                    "host must provide Python itself (docs/importing.md)")
         return None
     target = workdir / "status_bridge.so"
     include = Path(fmpy.__file__).parent / "c-code"
+    python_include = sysconfig.get_paths()["include"]
+    # -z defs: no symbol may stay undefined; libpython is looked up at run time, not linked.
     command = [compiler, "-O2", "-Wall", "-shared", "-fPIC", f"-I{include}",
-               "-o", str(target), str(BRIDGE_SOURCE), "-ldl"]
+               f"-I{python_include}", "-o", str(target), *map(str, BRIDGE_SOURCES),
+               "-Wl,-z,defs", "-ldl", "-lpthread"]
     done = subprocess.run(command, capture_output=True, text=True)
     if done.returncode != 0:
-        raise BuildError(f"cannot compile {BRIDGE_SOURCE}:\n{done.stderr}")
+        raise BuildError(f"cannot compile {', '.join(map(str, BRIDGE_SOURCES))}:\n"
+                         f"{done.stderr}")
     return target
 
 
-def postprocess(fmu: Path, identifier: str, bridge: Path | None) -> None:
-    """Rewrite pythonfmu's ``fmu`` once: units in modelDescription.xml (auv_fmi.units)
-    and, if ``bridge`` is given, the status bridge in front of pythonfmu's linux64 binary
-    (which moves to ``binaries/linux64/pythonfmu-export.so``)."""
+def third_party_imports(spec: FmuSpec) -> list[str]:
+    """The top-level modules outside the standard library, pythonfmu and the FMU's own
+    packages that the slave script imports (numpy for the controllers), found by
+    importing it in a child process."""
+    own = {package.name for package in spec.packages} | {"pythonfmu"}
+    probe = (
+        "import sys, runpy\n"
+        f"sys.path[:0] = {[str(p.parent) for p in spec.packages]!r}\n"
+        "before = set(sys.modules)\n"
+        f"runpy.run_path({str(spec.script)!r})\n"
+        "top = {m.split('.')[0] for m in set(sys.modules) - before}\n"
+        f"print(','.join(sorted(m for m in top if m not in sys.stdlib_module_names "
+        f"and not m.startswith('_') and m not in {sorted(own)!r})))\n")
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
+                          cwd=ROOT)
+    if done.returncode != 0:
+        raise BuildError(f"cannot import {spec.script}:\n{done.stderr}")
+    return [m for m in done.stdout.strip().split(",") if m]
+
+
+def python_host_config(requires: list[str]) -> str:
+    """resources/python_host.cfg: the Python of this build, for a native host
+    (fmu_common/python_host.c reads it; the AUV_FMI_* variables override it)."""
+    libpython = Path(sysconfig.get_config_var("LIBDIR") or "") / (
+        sysconfig.get_config_var("INSTSONAME") or "")
+    if not sysconfig.get_config_var("Py_ENABLE_SHARED"):
+        log.warning("this Python has no shared libpython: a native host of the FMUs needs "
+                    "AUV_FMI_LIBPYTHON set to one (docs/importing.md)")
+        libpython = Path("")
+    values = {
+        "version": f"{sys.version_info.major}.{sys.version_info.minor}",
+        "libpython": str(libpython) if libpython.name else "",
+        "home": sys.base_prefix,
+        "sitepackages": ":".join(site.getsitepackages()),
+        "requires": ",".join(requires),
+        "executable": sys.executable,
+    }
+    lines = ["# The Python this FMU was built with, which its Linux binary starts in a host",
+             "# without Python. Overridden by AUV_FMI_LIBPYTHON, AUV_FMI_PYTHONHOME,",
+             "# AUV_FMI_SITE_PACKAGES (docs/importing.md). Written by auv-fmi build."]
+    return "\n".join(lines + [f"{key}={value}" for key, value in values.items()]) + "\n"
+
+
+def postprocess(fmu: Path, identifier: str, bridge: Path | None,
+                host_config: str | None = None) -> None:
+    """Rewrite pythonfmu's ``fmu`` once: units in modelDescription.xml (auv_fmi.units);
+    if ``bridge`` is given, the status bridge in front of pythonfmu's linux64 binary
+    (which moves to ``binaries/linux64/pythonfmu-export.so``) and ``host_config`` as
+    resources/python_host.cfg."""
     binary = f"binaries/linux64/{identifier}.so"
     inner = f"binaries/linux64/{BRIDGE_INNER}"
     with zipfile.ZipFile(fmu) as source:
@@ -118,6 +174,8 @@ def postprocess(fmu: Path, identifier: str, bridge: Path | None) -> None:
                 target.write(bridge, binary)
             else:
                 target.writestr(info, data)
+        if bridge is not None and host_config is not None:
+            target.writestr(f"resources/{PYTHON_HOST_CONFIG}", host_config)
     temporary.replace(fmu)
 
 
@@ -163,7 +221,11 @@ def build_all(out: Path, specs: tuple[FmuSpec, ...] = FMUS, status_bridge: bool 
         bridge = compile_bridge(Path(workdir)) if status_bridge else None
         for spec in specs:
             fmu = build_pythonfmu(spec, out, STATE_OPTIONS)
-            postprocess(fmu, spec.identifier, bridge if spec.guarded else None)
+            if bridge is not None and spec.guarded:
+                config = python_host_config(third_party_imports(spec))
+                postprocess(fmu, spec.identifier, bridge, config)
+            else:
+                postprocess(fmu, spec.identifier, None)
             built.append(fmu)
     if c_fmus and not have_c_toolchain():
         log.warning("no C compiler or cmake: %s not built", ", ".join(c_fmus))

@@ -1,5 +1,5 @@
-"""Command line: ``auv-fmi build | run | sweep | report | plot | pack | ablation |
-plant-demo``."""
+"""Command line: ``auv-fmi build | run | sweep | report | plot | pack | check-native |
+ablation | plant-demo``."""
 
 from __future__ import annotations
 
@@ -190,6 +190,24 @@ def _pack(args: argparse.Namespace) -> int:
     return 0
 
 
+def _check_native(args: argparse.Namespace) -> int:
+    from auv_fmi.native_host import NativeHostError, check_native
+
+    try:
+        done = check_native(Path(args.fmu), steps=args.steps, step=args.step)
+    except NativeHostError as error:
+        return _fail("check-native", error)
+    sys.stderr.write(done.stderr)
+    sys.stdout.write(done.stdout)
+    if done.returncode != 0:
+        return _fail("check-native", RuntimeError(
+            f"{args.fmu} failed in the native host (exit code {done.returncode}); the "
+            "FMU's messages are above"))
+    print(f"{args.fmu}: loads, runs and exits cleanly in a native host without Python "
+          "settings")
+    return 0
+
+
 def _variation(text: str):
     from auv_fmi.sampling import parse_variation
 
@@ -364,6 +382,14 @@ def parser() -> argparse.ArgumentParser:
     pack.add_argument("--out", required=True, help="the .ssp file to write")
     pack.set_defaults(run=_pack)
 
+    native = commands.add_parser(
+        "check-native", help="run an FMU in a native host (no Python) with a minimal "
+                             "environment: does it load, run and exit cleanly here?")
+    native.add_argument("fmu")
+    native.add_argument("--steps", type=int, default=1000, help="default 1000")
+    native.add_argument("--step", type=float, default=0.01, help="default 0.01 s")
+    native.set_defaults(run=_check_native)
+
     ablation = commands.add_parser("ablation", help="the controller's ablation table")
     ablation.add_argument("--workers", type=int, default=2)
     ablation.add_argument("--out", help="also write the table to this file")
@@ -387,12 +413,13 @@ def entry() -> None:
     """The ``auv-fmi`` console script: :func:`main`, then leave without Python's
     interpreter teardown.
 
-    pythonfmu 0.7's binary tears down its own Python state from a library destructor and
-    a thread of its own when the process exits, which races with the interpreter's
-    finalisation: seen here as an intermittent glibc abort ("corrupted double-linked
-    list", exit 134) after a run had finished and written everything. Every file is
-    closed by then, so the process flushes its streams and exits with the command's
-    status directly."""
+    pythonfmu 0.7's binary releases its static Python state twice when the process exits
+    (from the C++ exit handlers, then again from its library destructor): seen here as
+    an intermittent glibc abort ("corrupted double-linked list", exit 134) after a run
+    had finished and written everything. Our FMUs' status bridge prevents that
+    (fmu_common/status_bridge.c), but a pythonfmu FMU from elsewhere still has it. Every
+    file is closed by then, so the process flushes its streams and exits with the
+    command's status directly."""
     try:
         code = main()
     except SystemExit as exit_:  # argparse errors, --help

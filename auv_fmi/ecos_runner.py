@@ -1,10 +1,10 @@
 """Run an SSP archive with ecos (PyPI ``ecospy``): a native co-simulation engine in a
 separate process, i.e. our pythonfmu FMUs in a host that is not Python.
 
-Recipe (docs/importing.md): the ``ecos`` binary needs oneTBB (PyPI ``tbb``) on
-``LD_LIBRARY_PATH``; pythonfmu's binary needs libpython, which a native host does not
-load, so it is preloaded with ``LD_PRELOAD``; and the embedded interpreter must see numpy,
-so ``PYTHONPATH`` names this environment's site-packages.
+Recipe (docs/importing.md): the ``ecos`` binary itself needs oneTBB (PyPI ``tbb``) on
+``LD_LIBRARY_PATH``. The FMUs need nothing: their binary starts the Python they were
+built with (fmu_common/python_host.c), so ecos runs in a minimal environment, without
+``LD_PRELOAD``, ``PYTHONHOME`` or ``PYTHONPATH``.
 """
 
 from __future__ import annotations
@@ -13,11 +13,9 @@ import csv
 import importlib.util
 import os
 import shutil
-import site
 import stat
 import subprocess
 import sys
-import sysconfig
 import tempfile
 from pathlib import Path
 
@@ -34,18 +32,10 @@ def ecos_binary() -> Path:
 
 
 def host_environment() -> dict[str, str]:
-    """Environment for a native host of our pythonfmu FMUs (Linux)."""
-    libpython = Path(sysconfig.get_config_var("LIBDIR")) / sysconfig.get_config_var(
-        "INSTSONAME")
-    if not libpython.is_file():
-        raise FileNotFoundError(f"{libpython} not found: this Python has no shared libpython "
-                                "for a native FMI host to preload")
-    environment = dict(os.environ)
-    environment["LD_LIBRARY_PATH"] = os.pathsep.join(
-        [str(Path(sys.prefix) / "lib"), environment.get("LD_LIBRARY_PATH", "")]).strip(":")
-    environment["LD_PRELOAD"] = str(libpython)
-    environment["PYTHONPATH"] = os.pathsep.join(site.getsitepackages())
-    return environment
+    """A minimal environment for ecos: a system PATH, HOME, and oneTBB (from the tbb
+    wheel in this environment) on LD_LIBRARY_PATH; nothing for Python."""
+    return {"PATH": "/usr/bin:/bin", "HOME": os.environ.get("HOME", "/tmp"),
+            "LD_LIBRARY_PATH": str(Path(sys.prefix) / "lib")}
 
 
 def run_ecos(archive: Path, stop_time: float, step: float, timeout: float = 900.0

@@ -6,22 +6,44 @@
  * expects fmi2Error for an invalid parameter or input. This library forwards every FMI 2.0
  * call to pythonfmu's library, which `auv-fmi build` ships beside it as
  * "pythonfmu-export.so", and after fmi2ExitInitializationMode and fmi2SetFMUstate, and
- * after a discarded fmi2DoStep, it reads the slave's own status through a hidden Integer value reference
- * (fmu_common.slave.STATUS_VR) and returns it when it is worse than the call's.
- * No other call is touched, so the fast path costs nothing.
+ * after a discarded fmi2DoStep, it reads the slave's own status through a hidden Integer
+ * value reference (fmu_common.slave.STATUS_VR) and returns it when it is worse than the
+ * call's. No other call is touched, so the fast path costs nothing.
+ *
+ * It also makes the FMU work in a native host (no Python in the process):
+ *
+ * - Before pythonfmu's library is loaded, python_host.c starts the Python recorded at
+ *   build time (resources/python_host.cfg), unless the host already runs one.
+ * - Exit. pythonfmu's library keeps its interpreter state in a static
+ *   std::shared_ptr, which the C++ exit handlers destroy, and its library destructor
+ *   (run later, from _dl_fini) assigns nullptr to that destroyed object again: a read of
+ *   freed memory and a second release, which aborts some hosts at exit. After loading
+ *   it, this library registers an exit handler of its own, which runs before those
+ *   (exit handlers run in reverse order of registration) and releases the state through
+ *   pythonfmu's exported finalizePythonInterpreter(); both later releases then see an
+ *   empty pointer and do nothing.
+ * - This library, pythonfmu's and libpython are never unloaded (RTLD_NODELETE; the
+ *   handles are kept): the interpreter they share cannot be unloaded or restarted, and
+ *   the exit handler must stay valid until exit. A host that unloads and loads the FMU
+ *   again gets the same, still running, libraries.
  */
 #define _GNU_SOURCE
 #include <dlfcn.h>
 #include <limits.h>
+#include <pthread.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "fmi2Functions.h"
+#include "python_host.h"
 
 #define STATUS_VR ((fmi2ValueReference)2147483647u)
 #define INNER_NAME "pythonfmu-export.so"
 
 static void *inner = NULL;
+static void (*release_python_state)(void) = NULL;
+static pthread_mutex_t load_lock = PTHREAD_MUTEX_INITIALIZER;
 
 #define FMI_FUNCTIONS(X) \
     X(GetTypesPlatform) X(GetVersion) X(SetDebugLogging) X(Instantiate) X(FreeInstance) \
@@ -36,29 +58,68 @@ static void *inner = NULL;
 #define DECLARE(name) static fmi2##name##TYPE *p_##name = NULL;
 FMI_FUNCTIONS(DECLARE)
 
-/* Load pythonfmu's library from the folder this library was loaded from. */
-static int load_inner(const fmi2CallbackFunctions *functions, fmi2String instanceName)
+static void report(const fmi2CallbackFunctions *functions, fmi2String instanceName,
+                   fmi2Status status, const char *category, const char *message)
+{
+    if (functions != NULL && functions->logger != NULL)
+        functions->logger(functions->componentEnvironment, instanceName, status, category,
+                          "%s", message);
+}
+
+/* The exit handler: release pythonfmu's static interpreter state (see the top). */
+static void release_at_exit(void)
+{
+    if (release_python_state != NULL) release_python_state();
+}
+
+/* Start Python if needed, then load pythonfmu's library from the folder this library
+ * was loaded from; 0 after logging why not. Called with load_lock held. */
+static int load_inner_locked(const fmi2CallbackFunctions *functions, fmi2String instanceName,
+                             fmi2Boolean loggingOn)
 {
     Dl_info info;
-    char path[PATH_MAX];
+    char path[PATH_MAX], resources[PATH_MAX], message[16384];
     char *slash;
     if (inner != NULL) return 1;
-    if (dladdr((void *)&load_inner, &info) == 0 || info.dli_fname == NULL) return 0;
-    if (strlen(info.dli_fname) >= sizeof(path)) return 0;
+    if (dladdr((void *)&load_inner_locked, &info) == 0 || info.dli_fname == NULL ||
+        strlen(info.dli_fname) + sizeof(INNER_NAME) + 16 >= sizeof(path)) {
+        report(functions, instanceName, fmi2Error, "logStatusError",
+               "status bridge: cannot find the folder of this FMU's binary");
+        return 0;
+    }
     strcpy(path, info.dli_fname);
     slash = strrchr(path, '/');
-    if (slash == NULL || (size_t)(slash - path) + 1 + sizeof(INNER_NAME) > sizeof(path)) return 0;
+    if (slash == NULL) return 0;
+    /* <fmu>/binaries/linux64/X.so -> <fmu>/resources */
+    snprintf(resources, sizeof(resources), "%.*s/../../resources", (int)(slash - path), path);
+    if (!python_host_prepare(resources, message, sizeof(message))) {
+        report(functions, instanceName, fmi2Error, "logStatusError", message);
+        return 0;
+    }
+    if (loggingOn) report(functions, instanceName, fmi2OK, "logStatusOK", message);
+    dlopen(info.dli_fname, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE); /* pin this library */
     strcpy(slash + 1, INNER_NAME);
-    inner = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    inner = dlopen(path, RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
     if (inner == NULL) {
-        if (functions != NULL && functions->logger != NULL)
-            functions->logger(functions->componentEnvironment, instanceName, fmi2Fatal, "logStatusFatal",
-                              "status bridge: cannot load %s: %s", path, dlerror());
+        snprintf(message, sizeof(message), "status bridge: cannot load %s: %s", path, dlerror());
+        report(functions, instanceName, fmi2Error, "logStatusError", message);
         return 0;
     }
 #define RESOLVE(name) p_##name = (fmi2##name##TYPE *)dlsym(inner, "fmi2" #name);
     FMI_FUNCTIONS(RESOLVE)
+    *(void **)&release_python_state = dlsym(inner, "finalizePythonInterpreter");
+    if (release_python_state != NULL) atexit(release_at_exit);
     return p_Instantiate != NULL && p_DoStep != NULL && p_GetInteger != NULL;
+}
+
+static int load_inner(const fmi2CallbackFunctions *functions, fmi2String instanceName,
+                      fmi2Boolean loggingOn)
+{
+    int loaded;
+    pthread_mutex_lock(&load_lock);
+    loaded = load_inner_locked(functions, instanceName, loggingOn);
+    pthread_mutex_unlock(&load_lock);
+    return loaded;
 }
 
 /* The slave's own status, or fmi2OK if it cannot be read. */
@@ -79,7 +140,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
                               fmi2String fmuResourceLocation, const fmi2CallbackFunctions *functions,
                               fmi2Boolean visible, fmi2Boolean loggingOn)
 {
-    if (!load_inner(functions, instanceName)) return NULL;
+    if (!load_inner(functions, instanceName, loggingOn)) return NULL;
     return p_Instantiate(instanceName, fmuType, fmuGUID, fmuResourceLocation, functions, visible, loggingOn);
 }
 

@@ -1,5 +1,6 @@
 """The paper's system in ecos, a native co-simulation engine in a separate process: our
-pythonfmu FMUs (controller included) in a host that is not Python."""
+pythonfmu FMUs (controller included) in a host that is not Python, started with a minimal
+environment (no LD_PRELOAD, PYTHONHOME or PYTHONPATH)."""
 
 from __future__ import annotations
 
@@ -16,12 +17,13 @@ from master import simulate
 if importlib.util.find_spec("ecospy") is None:  # a test dependency: make test installs it
     pytest.skip("ecospy is not installed", allow_module_level=True)
 if not sys.platform.startswith("linux"):
-    pytest.skip("the recipe is for Linux (LD_PRELOAD)", allow_module_level=True)
+    pytest.skip("ecospy's binary and the status bridge are for Linux", allow_module_level=True)
 
 
 def test_ecos_tracks_like_our_master(paper_ssd, tmp_path, record_property):
-    from auv_fmi.ecos_runner import run_ecos
+    from auv_fmi.ecos_runner import host_environment, run_ecos
 
+    assert not {"LD_PRELOAD", "PYTHONHOME", "PYTHONPATH"} & set(host_environment())
     archive = pack(paper_ssd, tmp_path / "paper.ssp")
     theirs = run_ecos(archive, 300.0, 0.01)
     ours = simulate(paper_ssd, algorithm="jacobi")
