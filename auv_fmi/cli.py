@@ -16,18 +16,27 @@ AUV_COLUMNS = ("plant.x", "plant.y", "plant.z", "reference.x_d", "reference.y_d"
                "reference.z_d", "controller.tau_u", "controller.tau_r", "controller.tau_w")
 
 
-def parse_assignment(text: str) -> tuple[str, float | bool]:
-    """``component.name=value`` -> (``component.name``, value); true/false are Booleans."""
+def parse_assignment(text: str) -> tuple[str, str]:
+    """``component.name=value`` -> (``component.name``, the value as untyped text), which
+    the master converts to the variable's type (Real, Integer, Boolean as true/false/1/0,
+    Enumeration as item name or number, String as it is) and checks against its
+    bounds."""
+    from master.validation import Text
+
     key, sep, raw = text.partition("=")
     if not sep or "." not in key:
         raise argparse.ArgumentTypeError(f"expected component.name=value, got {text!r}")
-    if raw.strip().lower() in ("true", "false"):
-        return key.strip(), raw.strip().lower() == "true"
+    return key.strip(), Text(raw)
+
+
+def _number(text: str) -> float | bool:
+    """A ``--param`` value for the in-process loop, whose parameters are all numbers."""
+    if text.strip().lower() in ("true", "false"):
+        return text.strip().lower() == "true"
     try:
-        number = float(raw)
+        return float(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"{key}: value {raw!r} is not a number") from None
-    return key.strip(), int(number) if raw.strip().lstrip("+-").isdigit() else number
+        raise ValueError(f"value {text!r} is not a number") from None
 
 
 def _fail(command: str, error: Exception, code: int = 1) -> int:
@@ -57,7 +66,7 @@ def _run_in_process(args: argparse.Namespace, out: Path) -> int:
     scenario = Scenario(vehicle=vehicle, controller=controller_for(vehicle),
                         stop_time=args.stop_time or 300.0, step=args.step or 0.01)
     try:
-        scenario = with_parameters(scenario, dict(args.param))
+        scenario = with_parameters(scenario, {k: _number(v) for k, v in args.param})
         results = simulate(scenario)
     except (KeyError, ValueError) as error:
         return _fail("run", error, 2)
@@ -124,6 +133,10 @@ def _run(args: argparse.Namespace) -> int:
     print(f"{info['system']}: {how}, "
           f"{info['stop_time'] - info['start_time']:g} s at {info['step']:g} s in "
           f"{wall:.1f} s wall; wrote {out / 'results.csv'}")
+    if "ended_by" in info:
+        ended = info["ended_by"]
+        print(f"component {ended['component']} ended the simulation itself at t = "
+              f"{ended['time']:g} s (fmi2Terminated); the results stop there")
     if all(name in ["time", *results.names] for name in AUV_COLUMNS):
         return _report(out)
     return 0
@@ -151,7 +164,7 @@ def _report(out: Path) -> int:
 
     try:
         results, parameters = _load(out)
-    except (FileNotFoundError, KeyError) as error:
+    except (FileNotFoundError, KeyError, ValueError) as error:
         return _fail("report", error, 2)
     metrics = run_metrics(results, parameters)
     write_metrics(out / "metrics.json", metrics)
@@ -172,7 +185,7 @@ def _plot(args: argparse.Namespace) -> int:
     out = Path(args.dir)
     try:
         results, parameters = _load(out)
-    except (FileNotFoundError, KeyError) as error:
+    except (FileNotFoundError, KeyError, ValueError) as error:
         return _fail("plot", error, 2)
     for path in plot_all(results, true_values(parameters), out):
         print(f"wrote {path}")

@@ -17,10 +17,12 @@ class ConfigurationError(MasterError):
 class SimulationError(MasterError):
     """An FMU failed during instantiation, initialisation or a step."""
 
-    def __init__(self, message: str, component: str | None = None, time: float | None = None):
+    def __init__(self, message: str, component: str | None = None, time: float | None = None,
+                 status: int | None = None):
         super().__init__(message)
         self.component = component
         self.time = time
+        self.status = status  # the fmi2Status of the failed call, if it was one
 
 
 class Interrupted(MasterError):  # noqa: N818 - not an error: the user stopped the run

@@ -1,5 +1,11 @@
 """Observer that records variables at every output point, in memory and/or streamed to
-``results.csv`` as the run goes (so that a crash loses at most the last buffer)."""
+``results.csv`` as the run goes (so that a crash loses at most the last buffer).
+
+Columns keep their FMI type: in memory a NumPy structured array (as fmpy's
+``simulate_fmu`` returns) with float64 for Real, int32 for Integer and Enumeration, bool
+for Boolean and str objects for String; in the CSV numbers as Python writes them
+(Booleans as 1/0) and Strings quoted, with any quote doubled (RFC 4180).
+"""
 
 from __future__ import annotations
 
@@ -9,6 +15,11 @@ from pathlib import Path
 import numpy as np
 
 FLUSH_ROWS = 200
+#: Rows allocated at first; the table doubles when it is full, so a long run (or a huge
+#: stop time) never allocates its whole length up front.
+FIRST_ROWS = 1 << 16
+DTYPES = {"Real": np.float64, "Integer": np.int32, "Enumeration": np.int32,
+          "Boolean": np.bool_, "String": object}
 
 
 class Results(Mapping):
@@ -16,7 +27,8 @@ class Results(Mapping):
 
     def __init__(self, names: list[str], table: np.ndarray | None, info: dict | None = None):
         self.names = names
-        self._index = {name: i for i, name in enumerate(["time", *names])}
+        self._names = ["time", *names]
+        #: the rows, a structured array with one field per name (None with keep=False)
         self.table = table
         #: how the run was made: system, settings, step order, parameter values
         self.info = info or {}
@@ -29,44 +41,73 @@ class Results(Mapping):
     def __getitem__(self, name: str) -> np.ndarray:
         if self.table is None:
             raise KeyError(f"{name}: the run kept no results in memory (keep=False)")
-        return self.table[:, self._index[name]]
+        if name not in self.table.dtype.names:
+            raise KeyError(name)
+        return self.table[name]
 
     def __iter__(self) -> Iterator[str]:
-        return iter(self._index)
+        return iter(self._names)
 
     def __len__(self) -> int:
-        return len(self._index)
+        return len(self._names)
 
     @property
     def time(self) -> np.ndarray:
         return self["time"]
 
 
+def _quote(value: object) -> str:
+    text = value if isinstance(value, str) else ""
+    return '"' + text.replace('"', '""') + '"'
+
+
 class Recorder:
-    """Rows of (time, values...) to an in-memory table and/or a CSV file."""
+    """Rows of (time, values...) to an in-memory table and/or a CSV file. ``kinds`` gives
+    the FMI type of each column (default: all Real)."""
 
     def __init__(self, names: list[str], rows: int, path: Path | None = None,
-                 keep: bool = True):
+                 keep: bool = True, kinds: list[str] | None = None):
         self.names = names
-        self.table = np.empty((rows, len(names) + 1)) if keep else None
+        kinds = kinds or ["Real"] * len(names)
+        self.dtype = np.dtype([("time", np.float64)] +
+                              [(name, DTYPES[kind]) for name, kind in zip(names, kinds)])
+        self.table = np.zeros(max(1, min(rows, FIRST_ROWS)), self.dtype) if keep else None
         self.count = 0
+        self.last_time: float | None = None  # of the last recorded row
+        #: column indexes (in values) of the String columns, decoded from bytes
+        self._strings = [i for i, kind in enumerate(kinds) if kind == "String"]
         self._file = None
         self._lines: list[str] = []
         if path is not None:
             path.parent.mkdir(parents=True, exist_ok=True)
             self._file = path.open("w", encoding="utf-8", newline="\n")
-            self._file.write(",".join(f'"{n}"' for n in ["time", *names]) + "\n")
+            self._file.write(",".join(_quote(n) for n in ["time", *names]) + "\n")
 
-    def record(self, time: float, values: list[float]) -> None:
+    def record(self, time: float, values: list) -> None:
+        if self._strings:
+            values = list(values)
+            for i in self._strings:
+                value = values[i]
+                values[i] = value.decode("utf-8", "replace") if isinstance(value, bytes) \
+                    else ("" if value is None else str(value))
         if self.table is not None:
-            row = self.table[self.count]
-            row[0] = time
-            row[1:] = values
+            if self.count == len(self.table):
+                grown = np.zeros(2 * len(self.table), self.dtype)
+                grown[: self.count] = self.table
+                self.table = grown
+            self.table[self.count] = (time, *values)
         if self._file is not None:
-            self._lines.append(",".join(map(repr, [time, *values])))
+            if self._strings:
+                cells = [repr(time), *map(repr, values)]
+                for i in self._strings:
+                    cells[i + 1] = _quote(values[i])
+                self._lines.append(",".join(cells))
+            else:
+                self._lines.append(",".join(map(repr, [time, *values])))
             if len(self._lines) >= FLUSH_ROWS:
                 self.flush()
         self.count += 1
+        self.last_time = time
 
     def flush(self) -> None:
         if self._file is not None and self._lines:

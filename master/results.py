@@ -1,5 +1,6 @@
 """Results files: ``results.csv`` with a ``time`` column and one column per
-``component.variable``, readable by ``fmpy.util.read_csv``."""
+``component.variable``; String values quoted (RFC 4180). A file without String columns
+is also readable by ``fmpy.util.read_csv``."""
 
 from __future__ import annotations
 
@@ -25,8 +26,28 @@ def write_csv(path: Path, results: dict[str, np.ndarray]) -> Path:
 
 
 def read_csv(path: Path) -> dict[str, np.ndarray]:
-    """Read a results file written by :func:`write_csv` (or by the master)."""
-    from fmpy.util import read_csv as fmpy_read_csv
+    """Read a results file written by :func:`write_csv` or by the master: a float64 array
+    per numeric column, an array of str per String (quoted) column."""
+    import csv
 
-    table = fmpy_read_csv(str(path))
-    return {name: np.asarray(table[name]) for name in table.dtype.names}
+    with open(path, newline="", encoding="utf-8") as f:
+        header = next(csv.reader(f), None)
+        if not header:
+            raise ValueError(f"{path}: no header line")
+        try:
+            rows = list(csv.reader(f, quoting=csv.QUOTE_NONNUMERIC))
+        except (ValueError, csv.Error) as error:  # an unquoted value that is no number
+            raise ValueError(f"{path}: not a results file: {error}") from None
+    names = [name.strip() for name in header]
+    for number, row in enumerate(rows, start=2):
+        if len(row) != len(names):
+            raise ValueError(f"{path}, line {number}: {len(row)} values for {len(names)} "
+                             "columns")
+    results = {}
+    for i, name in enumerate(names):
+        column = [row[i] for row in rows]
+        if all(isinstance(value, float) for value in column):
+            results[name] = np.array(column, dtype=np.float64)
+        else:
+            results[name] = np.array([str(value) for value in column], dtype=object)
+    return results

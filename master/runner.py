@@ -116,7 +116,8 @@ class Runner:
         bindings = self.bind(parameters)
         s = self.settings
         recorder = Recorder([str(e) for e in self.record], s.steps // s.output_every + 1,
-                            Path(results_file) if results_file else None, keep)
+                            Path(results_file) if results_file else None, keep,
+                            [self.checked.variable(e).type for e in self.record])
         try:
             simulation = self._ready()
             self.runs += 1
@@ -131,6 +132,9 @@ class Runner:
             "output_interval": s.step * s.output_every, "order": self.order,
             "parameters": effective_parameters(self.checked, bindings),
         }
+        if simulation.ending is not None:
+            info["ended_by"] = {"component": simulation.ending.component,
+                                "time": simulation.ending.time}
         return recorder.results(info)
 
     def close(self) -> None:

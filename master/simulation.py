@@ -20,7 +20,23 @@ from master.system import Endpoint, SystemDescription
 from master.validation import CheckedSystem
 
 ALGORITHMS = ("gauss-seidel", "jacobi")
-NUMERIC = ("Real", "Integer", "Enumeration", "Boolean")
+MAX_STEPS = 1e12  # communication points of one run; t_k stays exact far beyond
+RECORDABLE = ("Real", "Integer", "Enumeration", "Boolean", "String")
+
+
+@dataclass(frozen=True)
+class Ending:
+    """An FMU ended the simulation itself (fmi2Discard with fmi2Terminated true) at
+    ``time``, the last time it reached."""
+
+    component: str
+    time: float
+
+
+class _Ended(Exception):  # noqa: N818 - control flow inside Simulation, not an error
+    def __init__(self, ending: Ending):
+        super().__init__(ending)
+        self.ending = ending
 
 
 @dataclass(frozen=True)
@@ -68,7 +84,11 @@ def make_settings(system: SystemDescription, start_time: float | None, stop_time
         raise ConfigurationError(f"step {h} must be > 0")
     if stop <= start:
         raise ConfigurationError(f"stop time {stop} must be after the start time {start}")
-    steps = round((stop - start) / h)
+    ratio = (stop - start) / h
+    if not math.isfinite(ratio) or ratio > MAX_STEPS:
+        raise ConfigurationError(f"the horizon [{start}, {stop}] at step {h} is {ratio:.3g} "
+                                 f"steps: more than the master runs ({MAX_STEPS:.0e})")
+    steps = round(ratio)
     if steps < 1 or abs(steps * h - (stop - start)) > 1e-9 * max(1.0, abs(stop)):
         raise ConfigurationError(f"step {h} does not fit the horizon [{start}, {stop}] a "
                                  "whole number of times")
@@ -132,6 +152,8 @@ class Simulation:
         self.system = checked.system
         self.stop_requested = False  # set by SIGINT; checked between macro steps
         self.slaves = slaves
+        #: set when an FMU ended the last run itself (see :class:`Ending`)
+        self.ending: Ending | None = None
         self._plan(record)
 
     # -- the data paths, computed once --------------------------------------------------
@@ -161,6 +183,7 @@ class Simulation:
                 position[(component, n)] = (buffer, i)
         self.record_from = [position[(e.component, e.variable)] for e in record]
         self.record_names = [str(e) for e in record]
+        self.record_kinds = [self.checked.variable(e).type for e in record]
         self.writes: dict[str, list[tuple[ValueBuffer, list]]] = {n: [] for n in self.slaves}
         by_target: dict[tuple[str, str], list] = {}
         for c in self.system.connections:
@@ -199,22 +222,35 @@ class Simulation:
     # -- the run --------------------------------------------------------------------------
     def initialize(self, recorder: Recorder,
                    parameters: dict[str, dict[str, object]] | None = None) -> None:
-        """Instantiate (unless the instances were reset for this run), set the parameter
-        values (per component; default: the system's bindings), initialise, record t0."""
+        """Instantiate (unless the instances were reset for this run), set the start
+        values (per component; default: the system's bindings), initialise, record t0.
+
+        FMI 2.0's state machine decides when each start value is set: variables with
+        initial exact or approx right after instantiation, inputs in initialisation mode
+        (validation.start_value_phase)."""
         s = self.settings
         self.stop_requested = False
+        self.ending = None
+        inputs: dict[str, dict[str, object]] = {}
         for name, slave in self.slaves.items():
             if not slave.instantiated:
                 slave.instantiate()
             values = (self.system.components[name].parameters if parameters is None
                       else parameters[name])
-            if values:
-                slave.set_values(values)
+            variables = self.checked.variables[name]
+            inputs[name] = {k: v for k, v in values.items()
+                            if variables[k].causality == "input"}
+            early = {k: v for k, v in values.items() if k not in inputs[name]}
+            if early:
+                slave.set_values(early)
             slave.call("fmi2SetupExperiment", slave.fmu.setupExperiment, None, s.start_time,
                        s.stop_time, time=s.start_time)
-        for slave in self.slaves.values():
+        for name, slave in self.slaves.items():
             slave.call("fmi2EnterInitializationMode", slave.fmu.enterInitializationMode,
                        time=s.start_time)
+            if inputs[name]:
+                slave.set_values(inputs[name], "setting start values of inputs",
+                                 s.start_time)
         # initial outputs -> inputs, once in initialisation mode (for FMUs that compute
         # outputs there) and once after it (for those that compute them on exit)
         for phase in ("in", "after"):
@@ -233,8 +269,32 @@ class Simulation:
     def run(self, recorder: Recorder,
             progress: Callable[[float, float, float], None] | None = None,
             parameters: dict[str, dict[str, object]] | None = None) -> None:
+        """Initialise and advance to the stop time, or until an FMU ends the simulation
+        itself (then :attr:`ending` says which and when)."""
         self.initialize(recorder, parameters)
-        self.advance(recorder, 0, self.settings.steps, progress)
+        try:
+            self.advance(recorder, 0, self.settings.steps, progress)
+        except _Ended as ended:
+            self.ending = ended.ending
+
+    def _do_step(self, name: str, slave: Slave, do_step, t: float, h: float,
+                 recorder: Recorder | None) -> None:
+        """fmi2DoStep of one component. A discarded step whose FMU asks to terminate ends
+        the run: its outputs are read at the time it reached, and a last row is
+        recorded there (the other components as they are), as fmpy does."""
+        try:
+            slave.call("fmi2DoStep", do_step, slave.fmu.component, t, h, 1, time=t)
+        except SimulationError as error:
+            reached = slave.ended_itself() if error.status == 2 else None
+            if reached is None:
+                raise
+            if not t <= reached <= t + h:  # no or an impossible time: what is known
+                reached = t
+            self._read(name, reached)
+            last = recorder.last_time if recorder is not None else None
+            if recorder is not None and (last is None or reached > last):
+                recorder.record(reached, self._row())
+            raise _Ended(Ending(name, reached)) from None
 
     def advance(self, recorder: Recorder | None, first: int, last: int,
                 progress: Callable[[float, float, float], None] | None = None) -> None:
@@ -256,7 +316,7 @@ class Simulation:
             for (slave, do_step), name in zip(steps, order):
                 if not jacobi:
                     self._write(name, t)
-                slave.call("fmi2DoStep", do_step, slave.fmu.component, t, h, 1, time=t)
+                self._do_step(name, slave, do_step, t, h, recorder)
                 if not jacobi:
                     self._read(name, t_next)
             if jacobi:
@@ -295,26 +355,36 @@ class Simulation:
 
 
 def default_record(checked: CheckedSystem) -> list[Endpoint]:
-    """Every numeric output of every component, in file and model-description order."""
+    """Every output of every component, in file and model-description order."""
     return [Endpoint(name, v.name) for name, variables in checked.variables.items()
-            for v in variables.values() if v.causality == "output" and v.type in NUMERIC]
+            for v in variables.values() if v.causality == "output" and v.type in RECORDABLE]
+
+
+def start_value(variable) -> object:
+    """The start value in a model description as a Python value of its type."""
+    raw = variable.start
+    if raw is None or variable.type == "String":
+        return raw
+    if variable.type == "Real":
+        return float(raw)
+    if variable.type == "Boolean":
+        return raw in ("true", "1")
+    return int(raw)
 
 
 def effective_parameters(checked: CheckedSystem, bindings: dict[str, dict[str, object]]
                          ) -> dict[str, object]:
-    """Every parameter's value in a run with these per-component ``bindings``: its
-    binding, else its start value."""
+    """Every value a run with these per-component ``bindings`` starts from: each
+    parameter's (its binding, else its start value) and every other value the run set
+    (inputs, outputs with initial exact, ...)."""
     values: dict[str, object] = {}
     for name, variables in checked.variables.items():
         bound = bindings[name]
         for v in variables.values():
-            if v.causality == "parameter":
-                value = bound.get(v.name, v.start)
-                if v.type == "Real" and isinstance(value, str):
-                    value = float(value)
-                elif v.type == "Boolean" and isinstance(value, str):
-                    value = value == "true"
-                values[f"{name}.{v.name}"] = value
+            if v.name in bound:
+                values[f"{name}.{v.name}"] = bound[v.name]
+            elif v.causality == "parameter":
+                values[f"{name}.{v.name}"] = start_value(v)
     return values
 
 
@@ -327,7 +397,7 @@ def parse_record(checked: CheckedSystem, names: list[str]) -> list[Endpoint]:
         if found is None:
             raise ConfigurationError(f"cannot record {text!r}: no such component.variable "
                                      f"in {checked.system.source}")
-        if found.type not in NUMERIC:
+        if found.type not in RECORDABLE:
             raise ConfigurationError(f"cannot record {text!r}: type {found.type}")
         endpoints.append(Endpoint(component, variable))
     return endpoints

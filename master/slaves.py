@@ -11,14 +11,26 @@ import ctypes
 from pathlib import Path
 
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Slave, fmi2Boolean, fmi2Integer, fmi2Real, fmi2ValueReference
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2Boolean,
+    fmi2Integer,
+    fmi2LastSuccessfulTime,
+    fmi2Real,
+    fmi2String,
+    fmi2Terminated,
+    fmi2ValueReference,
+)
 from fmpy.model_description import ModelDescription
 
 from master.errors import SimulationError
 from master.fmi_logging import STATUS_NAMES, FmuLog
 
 C_TYPES = {"Real": fmi2Real, "Integer": fmi2Integer, "Enumeration": fmi2Integer,
-           "Boolean": fmi2Boolean}
+           "Boolean": fmi2Boolean, "String": fmi2String}
+#: The fmi2Get/fmi2Set function suffix of each type (an Enumeration is an Integer).
+ACCESS = {"Real": "Real", "Integer": "Integer", "Enumeration": "Integer",
+          "Boolean": "Boolean", "String": "String"}
 
 
 def _gist(message: str) -> str:
@@ -61,7 +73,7 @@ class Slave:
             label = STATUS_NAMES[status] if 0 <= status < len(STATUS_NAMES) else status
             raise SimulationError(f"component {self.name}: {what} failed{at} with "
                                   f"fmi2{str(label).capitalize()}{detail}",
-                                  self.name, time) from None
+                                  self.name, time, status) from None
 
     def instantiate(self) -> None:
         try:
@@ -88,20 +100,39 @@ class Slave:
 
     def set_values(self, values: dict[str, object], what: str = "setting start values",
                    time: float | None = None) -> None:
-        """Set variables by name, grouped by type."""
+        """Set variables by name, grouped by type (values already checked and converted:
+        float, int, bool or str; fmpy encodes the strings)."""
         groups: dict[str, tuple[list[int], list]] = {}
         for name, value in values.items():
             variable = self.variables[name]
-            kind = "Integer" if variable.type == "Enumeration" else variable.type
-            refs, vals = groups.setdefault(kind, ([], []))
+            refs, vals = groups.setdefault(ACCESS[variable.type], ([], []))
             refs.append(variable.valueReference)
             vals.append(value)
         setters = {"Real": self.fmu.setReal, "Integer": self.fmu.setInteger,
                    "Boolean": self.fmu.setBoolean, "String": self.fmu.setString}
         for kind, (refs, vals) in groups.items():
-            if kind == "String":
-                vals = [v.encode("utf-8") for v in vals]
             self.call(f"{what} ({kind})", setters[kind], refs, vals, time=time)
+
+    def ended_itself(self) -> float | None:
+        """After fmi2DoStep returned fmi2Discard: the time the FMU reached if it asks to
+        terminate the simulation (fmi2GetBooleanStatus(fmi2Terminated); the time from
+        fmi2GetRealStatus(fmi2LastSuccessfulTime)), else None. An FMU that logged an
+        error in this run did not end normally, whatever it says (pythonfmu reports
+        fmi2Terminated after every discarded step, and a pythonfmu FMU without a status
+        bridge reports its errors as fmi2Discard)."""
+        if any(status >= 3 for status, _ in self.log.messages):
+            return None
+        try:
+            if not self.fmu.getBooleanStatus(fmi2Terminated):
+                return None
+        except Exception:  # the FMU does not tell: an ordinary discarded step
+            return None
+        try:
+            reached = float(self.fmu.getRealStatus(fmi2LastSuccessfulTime))
+        except Exception:
+            reached = float("nan")
+        self.failed = False  # FMI 2.0: fmi2Terminate is still allowed
+        return reached
 
     def terminate_and_free(self) -> None:
         """Terminate (if initialised and not dead) and free (if not dead)."""
@@ -128,15 +159,20 @@ class ValueBuffer:
         self.slave, self.kind, self.size = slave, kind, len(refs)
         self.refs = (fmi2ValueReference * len(refs))(*refs)
         self.values = (C_TYPES[kind] * len(refs))()
-        getter = {"Real": "fmi2GetReal", "Integer": "fmi2GetInteger",
-                  "Boolean": "fmi2GetBoolean"}[kind if kind != "Enumeration" else "Integer"]
-        setter = getter.replace("Get", "Set")
+        getter = f"fmi2Get{ACCESS[kind]}"
+        setter = f"fmi2Set{ACCESS[kind]}"
         self._get = getattr(slave.fmu, getter)
         self._set = getattr(slave.fmu, setter)
 
     def read(self, time: float) -> ctypes.Array:
         self.slave.call(f"fmi2Get{self.kind}", self._get, self.slave.fmu.component, self.refs,
                         self.size, self.values, time=time)
+        if self.kind == "String":
+            # FMI 2.0: a string from fmi2GetString is valid only until the FMU's next
+            # call; keep copies (the array then points to bytes objects it holds)
+            values = self.values
+            for i in range(self.size):
+                values[i] = values[i] or b""
         return self.values
 
     def write(self, time: float) -> None:

@@ -15,7 +15,8 @@ from pathlib import Path, PurePosixPath
 from lxml import etree
 
 from master.errors import SystemFileError
-from master.system import Component, Connection, Endpoint, SystemDescription
+from master.system import Component, Connection, Connector, Endpoint, SystemDescription
+from master.validation import Text
 
 NS = {
     "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
@@ -26,6 +27,7 @@ NS = {
 #: (any name) may carry ``stepSize`` (the communication step; SSP 1.0 has no place for it)
 #: and ``order`` (the Gauss-Seidel order, component names separated by spaces or commas).
 ANNOTATION_TYPE = "org.auv-fmi.master"
+CONNECTOR_TYPES = ("Real", "Integer", "Boolean", "String", "Enumeration", "Binary")
 MAX_ARCHIVE_BYTES = 4 << 30  # refuse archives that unpack to more than 4 GiB
 
 
@@ -96,10 +98,14 @@ def extract_archive(archive: Path, folder: Path) -> Path:
     return ssd
 
 
+class EnumerationItem(Text):
+    """An ``ssv:Enumeration`` value: an item name, or its number as text."""
+
+
 def _value(parameter: etree._Element, where: str):
     name = parameter.get("name")
     for kind, convert in (("Real", float), ("Integer", int), ("Boolean", _boolean),
-                          ("String", str)):
+                          ("String", str), ("Enumeration", EnumerationItem)):
         element = parameter.find(f"ssv:{kind}", NS)
         if element is not None:
             raw = element.get("value")
@@ -108,8 +114,8 @@ def _value(parameter: etree._Element, where: str):
             except (TypeError, ValueError):
                 raise SystemFileError(f"{where}: parameter {name}: {raw!r} is not a valid "
                                       f"{kind}") from None
-    raise SystemFileError(f"{where}: parameter {name}: only Real, Integer, Boolean and String "
-                          "values are supported")
+    raise SystemFileError(f"{where}: parameter {name}: only Real, Integer, Boolean, String "
+                          "and Enumeration values are supported")
 
 
 def _boolean(raw: str) -> bool:
@@ -157,6 +163,20 @@ def _resolve(base: Path, source: str, where: str) -> Path:
     return path
 
 
+def _connectors(element: etree._Element) -> list[Connector]:
+    """The connectors a component element declares, with their kind and type."""
+    connectors = []
+    for connector in element.findall("ssd:Connectors/ssd:Connector", NS):
+        kind = None
+        for child in connector:
+            if isinstance(child.tag, str) and etree.QName(child).namespace == NS["ssc"] \
+                    and etree.QName(child).localname in CONNECTOR_TYPES:
+                kind = etree.QName(child).localname
+                break
+        connectors.append(Connector(connector.get("name"), connector.get("kind"), kind))
+    return connectors
+
+
 def _master_settings(system: etree._Element, where: str) -> tuple[float | None, list | None]:
     for annotation in system.findall("ssd:Annotations/ssc:Annotation", NS):
         if annotation.get("type") != ANNOTATION_TYPE or len(annotation) == 0:
@@ -197,7 +217,8 @@ def read_system(path: Path, workdir: Path) -> SystemDescription:
             raise SystemFileError(f"{where}: component {name}: type {kind!r} is not an FMU")
         fmu = Path(source[5:] if source.startswith("file:") else source)
         components[name] = Component(name, fmu if fmu.is_absolute() else base / fmu,
-                                     _bindings(element, base, f"{where}, component {name}"))
+                                     _bindings(element, base, f"{where}, component {name}"),
+                                     _connectors(element))
     for name, value in _bindings(system, base, where).items():
         component, _, variable = name.partition(".")
         if component not in components or not variable:

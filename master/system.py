@@ -31,13 +31,26 @@ class Connection:
         return f"{self.start} -> {self.end}"
 
 
+@dataclass(frozen=True)
+class Connector:
+    """A connector the system file declares for a component: its kind (input, output,
+    parameter, ...) and type (Real, Integer, Boolean, String, Enumeration, Binary; None
+    if the file gives none)."""
+
+    name: str
+    kind: str | None
+    type: str | None
+
+
 @dataclass
 class Component:
-    """One FMU instance of the system, with the start values bound to it."""
+    """One FMU instance of the system, with the start values bound to it and the
+    connectors the system file declares for it."""
 
     name: str
     fmu: Path
     parameters: dict[str, object] = field(default_factory=dict)
+    connectors: list[Connector] = field(default_factory=list)
 
 
 @dataclass

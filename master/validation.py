@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import zipfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -10,9 +11,16 @@ from fmpy import read_model_description
 from fmpy.model_description import ModelDescription, ScalarVariable
 
 from master.errors import SystemFileError
-from master.system import Endpoint, SystemDescription
+from master.system import Component, Endpoint, SystemDescription
 
-SETTABLE_CAUSALITIES = ("parameter", "input")
+#: fmi2Integer is a 32-bit int.
+INTEGER_RANGE = (-(2**31), 2**31 - 1)
+
+
+class Text(str):
+    """A value given as text, without a type (the command line's ``--param``): it is
+    converted to the variable's type when it is checked. A plain ``str`` is a String
+    value (or an Enumeration item name)."""
 
 
 @dataclass
@@ -50,21 +58,122 @@ def load_description(component: str, fmu: Path) -> ModelDescription:
     return description
 
 
-def check_value(where: str, variable: ScalarVariable, value: object) -> object:
-    """``value`` converted to the variable's type, or SystemFileError."""
+def start_value_phase(where: str, variable: ScalarVariable) -> str:
+    """When a master may set ``variable`` before the FMU is initialised (FMI 2.0,
+    section 2.2.7 and the co-simulation state machine, 4.2.4): ``"instantiated"`` for a
+    variable with initial exact or approx (parameters, and outputs or locals with a start
+    value), ``"initialization"`` for an input. Anything else is a SystemFileError that
+    says why."""
+    causality, variability = variable.causality, variable.variability
+    if variability == "constant":
+        reason = "it is constant: its value is fixed by the FMU"
+    elif causality == "independent":
+        reason = "it is the independent variable (time)"
+    elif causality == "input":
+        return "initialization"
+    elif variable.initial in ("exact", "approx"):
+        return "instantiated"
+    else:
+        reason = (f"it is {causality} with initial=\"{variable.initial}\": the FMU computes "
+                  "it during initialisation")
+    raise SystemFileError(f"{where}: cannot be set: {reason}. FMI 2.0 lets a master set, "
+                          "before initialisation, only inputs and variables with "
+                          "initial=\"exact\" or \"approx\" that are not constant")
+
+
+def _number(text: str) -> float | None:
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return None
+
+
+def _bounds(variable: ScalarVariable) -> tuple[float | None, float | None]:
+    """min and max of a Real or Integer variable (its own, else its declared type's)."""
+    declared = variable.declaredType
+    low = variable.min if variable.min is not None else getattr(declared, "min", None)
+    high = variable.max if variable.max is not None else getattr(declared, "max", None)
+    return _number(low), _number(high)
+
+
+def _enumeration_items(variable: ScalarVariable) -> dict[str, int]:
+    declared = variable.declaredType
+    items = getattr(declared, "items", None) or []
+    return {item.name: int(item.value) for item in items}
+
+
+def _convert(where: str, variable: ScalarVariable, value: object) -> object:
+    """``value`` as the Python value of the variable's type, or SystemFileError."""
     kind = variable.type
-    if kind == "Real" and isinstance(value, int | float) and not isinstance(value, bool):
-        return float(value)
-    if kind in ("Integer", "Enumeration") and isinstance(value, int) and not isinstance(
-            value, bool):
-        return value
-    if kind in ("Integer", "Enumeration") and isinstance(value, float) and value.is_integer():
-        return int(value)
-    if kind == "Boolean" and isinstance(value, bool):
-        return value
-    if kind == "String" and isinstance(value, str):
-        return value
-    raise SystemFileError(f"{where}: value {value!r} does not fit the variable's type {kind}")
+    text = value if isinstance(value, Text) else None
+    if kind == "Real":
+        if text is not None and _number(text.strip()) is not None:
+            value = float(text.strip())
+        if isinstance(value, int | float) and not isinstance(value, bool):
+            if math.isnan(value):
+                raise SystemFileError(f"{where}: value {value} is not a number")
+            return float(value)
+    elif kind in ("Integer", "Enumeration"):
+        if kind == "Enumeration" and isinstance(value, str):
+            items = _enumeration_items(variable)
+            if value.strip() in items:
+                return items[value.strip()]
+        if isinstance(value, str) and (text is not None or kind == "Enumeration"):
+            number = _number(value.strip())
+            value = number if number is not None else value
+        if isinstance(value, float) and value.is_integer():
+            value = int(value)
+        if isinstance(value, int) and not isinstance(value, bool):
+            if not INTEGER_RANGE[0] <= value <= INTEGER_RANGE[1]:
+                raise SystemFileError(f"{where}: value {value} is outside the 32-bit range "
+                                      f"of an FMI 2.0 {kind}")
+            return value
+    elif kind == "Boolean":
+        if text is not None and text.strip().lower() in ("true", "false", "1", "0"):
+            return text.strip().lower() in ("true", "1")
+        if isinstance(value, bool):
+            return value
+    elif kind == "String" and isinstance(value, str):
+        text = str(value)
+        if "\0" in text:
+            raise SystemFileError(f"{where}: a String value cannot contain a NUL character")
+        try:
+            text.encode("utf-8")
+        except UnicodeEncodeError:
+            raise SystemFileError(f"{where}: value {text!r} cannot be encoded as UTF-8"
+                                  ) from None
+        return text
+    else:
+        raise SystemFileError(f"{where}: the variable's type {kind} is not an FMI 2.0 type")
+    if text is not None:
+        expected = {"Real": "a number", "Integer": "an integer",
+                    "Enumeration": "an item name or number", "Boolean": "true, false, 1 or 0"}
+        raise SystemFileError(f"{where}: value {str(text)!r} is not {expected[kind]} (the "
+                              f"variable is {kind})")
+    shown = f"{value!r}" if isinstance(value, str) else f"{value!r} ({type(value).__name__})"
+    raise SystemFileError(f"{where}: value {shown} does not fit the variable's type {kind}")
+
+
+def check_value(where: str, variable: ScalarVariable, value: object) -> object:
+    """``value`` converted to the variable's type and checked against its min and max
+    (for an Enumeration: one of its items), or SystemFileError naming the bound."""
+    value = _convert(where, variable, value)
+    kind = variable.type
+    if kind == "Enumeration":
+        items = _enumeration_items(variable)
+        if items and value not in items.values():
+            listed = ", ".join(f"{name}={number}" for name, number in items.items())
+            raise SystemFileError(f"{where}: value {value} is not an item of "
+                                  f"{variable.declaredType.name} ({listed})")
+    elif kind in ("Real", "Integer"):
+        low, high = _bounds(variable)
+        if low is not None and value < low:
+            raise SystemFileError(f"{where}: value {value!r} is below the variable's minimum "
+                                  f"{low:g}")
+        if high is not None and value > high:
+            raise SystemFileError(f"{where}: value {value!r} is above the variable's maximum "
+                                  f"{high:g}")
+    return value
 
 
 def check_system(system: SystemDescription) -> CheckedSystem:
@@ -102,21 +211,45 @@ def check_system(system: SystemDescription) -> CheckedSystem:
                                   f"(from {driven[connection.end]} and {connection.start})")
         driven[connection.end] = connection.start
     for name, component in system.components.items():
+        check_connectors(where, component, variables[name])
         for variable_name, value in component.parameters.items():
             component.parameters[variable_name] = check_parameter(
                 checked, Endpoint(name, variable_name), value, where)
     return checked
 
 
+#: SSP connector kinds and the FMI 2.0 causality each one stands for.
+CONNECTOR_KINDS = {"input": "input", "output": "output", "parameter": "parameter",
+                   "calculatedParameter": "calculatedParameter"}
+
+
+def check_connectors(where: str, component: Component,
+                     variables: dict[str, ScalarVariable]) -> None:
+    """The connectors the system file declares for ``component`` against its FMU: each
+    names a variable, with the same type and a kind that matches its causality."""
+    for connector in component.connectors:
+        label = f"{where}: component {component.name}: connector {connector.name!r}"
+        variable = variables.get(connector.name)
+        if variable is None:
+            raise SystemFileError(f"{label}: the FMU has no variable of that name")
+        if connector.type is not None and connector.type != variable.type:
+            raise SystemFileError(f"{label} is declared {connector.type} in the system file, "
+                                  f"but the FMU's variable is {variable.type}")
+        causality = CONNECTOR_KINDS.get(connector.kind)
+        if causality is not None and causality != variable.causality:
+            raise SystemFileError(f"{label} is declared kind={connector.kind!r} in the "
+                                  f"system file, but the FMU's variable is "
+                                  f"{variable.causality}")
+
+
 def check_parameter(checked: CheckedSystem, endpoint: Endpoint, value: object,
                     where: str) -> object:
-    """``value`` for ``endpoint`` if it can be set before initialisation."""
+    """``value`` for ``endpoint`` if FMI 2.0 lets a master set it before initialisation
+    (:func:`start_value_phase`), converted and within its bounds (:func:`check_value`)."""
     variable = checked.variables[endpoint.component].get(endpoint.variable)
     if variable is None:
         raise SystemFileError(f"{where}: parameter {endpoint}: component {endpoint.component} "
                               f"has no variable {endpoint.variable!r}")
-    if variable.causality not in SETTABLE_CAUSALITIES or variable.variability == "constant":
-        raise SystemFileError(f"{where}: parameter {endpoint}: the variable is "
-                              f"{variable.causality} and {variable.variability}; only "
-                              "parameters and inputs can be set")
-    return check_value(f"{where}: parameter {endpoint}", variable, value)
+    label = f"{where}: {endpoint}"
+    start_value_phase(label, variable)
+    return check_value(label, variable, value)

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from numpy.lib.recfunctions import structured_to_unstructured
 
 from master.recorder import Recorder
 from master.simulation import Simulation, default_record, load_slaves, make_settings
@@ -33,7 +34,7 @@ def paper_simulation(paper_ssd):
 def run_to_200(simulation, columns) -> np.ndarray:
     recorder = Recorder([str(i) for i in range(columns)], 10001)
     simulation.advance(recorder, 10000, 20000)
-    return recorder.results().table
+    return structured_to_unstructured(recorder.results().table)  # every column is Real
 
 
 def test_every_fmu_advertises_state_handling(paper_ssd):
@@ -46,7 +47,7 @@ def test_every_fmu_advertises_state_handling(paper_ssd):
 
 def test_restored_state_replays_bit_for_bit(paper_simulation):
     simulation, columns = paper_simulation
-    simulation.initialize(Recorder(["x"] * columns, 1))
+    simulation.initialize(Recorder([str(i) for i in range(columns)], 1))
     simulation.advance(None, 0, 10000)
     saved = simulation.save_states()
     serialized = {name: simulation.slaves[name].fmu.serializeFMUstate(state)

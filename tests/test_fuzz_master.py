@@ -1,0 +1,230 @@
+"""No traceback, ever: system files (.ssd, .ssv) built by hypothesis from valid and broken
+pieces go through the master's read, check and run path, and each one either runs or ends
+with the master's own error (MasterError) and a message. Pieces: components pointing at
+good, missing and broken FMUs; connections and bindings with wrong types, unknown names,
+bad or huge numbers and odd text; duplicate names; cycles; declared connectors; odd
+experiments and steps; parameter files that are missing, broken or not UTF-8; and whole
+files cut short, re-encoded or given a DOCTYPE."""
+
+from __future__ import annotations
+
+import itertools
+import shutil
+import time
+import zipfile
+from pathlib import Path
+from xml.sax.saxutils import quoteattr
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from auv_fmi.build import build_c_fmu, have_c_toolchain
+from master import Runner
+from master.errors import MasterError
+
+DATA = Path(__file__).parent / "data"
+pytestmark = pytest.mark.skipif(not have_c_toolchain(), reason="needs a C compiler and cmake")
+EXAMPLES = 1000
+MAX_STEPS = 20  # longer runs are cut to this many steps (the path is the same)
+
+ALLTYPES = ["r_param", "r_in", "r_out", "r_state", "r_calc", "r_const", "i_param", "i_in",
+            "i_out", "e_param", "e_in", "e_out", "b_param", "b_in", "b_out", "s_param",
+            "s_in", "s_out"]
+STOPPER = ["stop_at", "t", "steps", "discard_only"]
+
+def mostly(good: list, bad: list) -> st.SearchStrategy:
+    """A valid piece most of the time (about 7 in 8), else a broken one."""
+    return st.sampled_from([True] * 7 + [False]).flatmap(
+        lambda ok: st.sampled_from(good if ok else bad))
+
+
+odd_names = ["", "a b", "ü", "x" * 200, "a.b", "a", "b"]
+sources = mostly(["AllTypes.fmu", "AllTypes.fmu", "Stopper.fmu"],
+                 ["missing.fmu", "notzip.fmu", "nomd.fmu", "badmd.fmu", "empty.fmu",
+                  "file:AllTypes.fmu", "/nowhere/x.fmu", "values.ssv"])
+variables = mostly(ALLTYPES + STOPPER, ["nope", "", "time", "r_param "])
+good_values = {"Real": ["0", "1", "-1", "2.5", "0.01", "1e-320"],
+               "Integer": ["0", "1", "7", "-3", "100"],
+               "Boolean": ["true", "false", "1", "0"],
+               "String": ["", "x", "hello, world", 'say "hi"', "é"],
+               "Enumeration": ["Off", "Slow", "Fast", "2"]}
+bad_values = st.sampled_from(["list", "list", "text", "float", "integer"]).flatmap(
+    lambda kind: {"list": st.sampled_from(["1e400", "-1e400", "nan", "inf", "-inf",
+                                           "3000000000", "-3000000000", "Medium", " 7 ",
+                                           "0x10", "1_000", "9" * 400, "abc", "2.5"]),
+                  "text": st.text(max_size=12), "float": st.floats().map(repr),
+                  "integer": st.integers().map(str)}[kind])
+starts = mostly(["0", "0", None], ["-1", "0.05", "1e300", "-1e308", "nan", "inf", "abc", ""])
+stops = mostly(["0.05", "0.1", "0.2"], [None, "0", "-1", "1e300", "1e308", "nan", "inf",
+                                       "abc", ""])
+steps = mostly(["0.01", "0.01", "0.05"],
+               [None, "0", "-0.01", "1e-300", "1e300", "0.3", "abc", "nan", ""])
+
+
+@st.composite
+def typed_value(draw) -> tuple[str, str]:
+    kind = draw(mostly(list(good_values), ["Binary", "Float64"]))
+    if kind in good_values and draw(st.integers(0, 3)) > 0:
+        return kind, draw(st.sampled_from(good_values[kind]))
+    return kind, draw(bad_values)
+
+
+@st.composite
+def parameter_sets(draw) -> str:
+    parameters = draw(st.lists(st.tuples(variables, typed_value()), max_size=4))
+    body = "".join(f"<ssv:Parameter name={quoteattr(n)}><ssv:{k} value={quoteattr(v)}/>"
+                   "</ssv:Parameter>" for n, (k, v) in parameters)
+    return f'<ssv:ParameterSet version="1.0" name="p"><ssv:Parameters>{body}' \
+           "</ssv:Parameters></ssv:ParameterSet>"
+
+
+@st.composite
+def components(draw, name: str) -> str:
+    source = draw(sources)
+    body = ""
+    connectors = draw(st.lists(st.tuples(variables, mostly(
+        ["input", "output", "parameter"], ["inout", "bogus"]), st.sampled_from(
+        ["Real", "Integer", "Boolean", "String"])), max_size=2))
+    if connectors:
+        body += "<ssd:Connectors>" + "".join(
+            f"<ssd:Connector name={quoteattr(n)} kind={quoteattr(k)}><ssc:{t}/></ssd:Connector>"
+            for n, k, t in connectors) + "</ssd:Connectors>"
+    binding = draw(st.sampled_from(["none", "none", "inline", "inline", "file", "both"]))
+    if binding != "none":
+        inline = (f"<ssd:ParameterValues>{draw(parameter_sets())}</ssd:ParameterValues>"
+                  if binding in ("inline", "both") else "")
+        source_attr = ' source="values.ssv"' if binding in ("file", "both") else ""
+        body += (f"<ssd:ParameterBindings><ssd:ParameterBinding{source_attr}>{inline}"
+                 "</ssd:ParameterBinding></ssd:ParameterBindings>")
+    return f"<ssd:Component name={quoteattr(name)} source={quoteattr(source)}>{body}" \
+           "</ssd:Component>"
+
+
+@st.composite
+def systems(draw) -> tuple[bytes, bytes | None]:
+    count = draw(st.integers(1, 3))
+    labels = [draw(mostly([n], odd_names)) for n in "abc"[:count]]
+    parts = [draw(components(label)) for label in labels]
+    names = mostly(labels, odd_names)
+    connections = draw(st.lists(st.tuples(names, variables, names, variables), max_size=4))
+    links = "".join(f"<ssd:Connection startElement={quoteattr(a)} startConnector={quoteattr(b)}"
+                    f" endElement={quoteattr(c)} endConnector={quoteattr(d)}/>"
+                    for a, b, c, d in connections)
+    step, start, stop = draw(steps), draw(starts), draw(stops)
+    order = draw(mostly([None], ["a b", "b,a", "a a", "nope", "a b c"]))
+    master = "".join(f" {k}={quoteattr(v)}" for k, v in (("stepSize", step), ("order", order))
+                     if v is not None)
+    experiment = "".join(f" {k}={quoteattr(v)}" for k, v in (("startTime", start),
+                                                             ("stopTime", stop)) if v is not None)
+    text = (
+        '<?xml version="1.0" encoding="UTF-8"?>\n'
+        '<ssd:SystemStructureDescription version="1.0" name="fuzz"'
+        ' xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"'
+        ' xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"'
+        ' xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues">'
+        f'<ssd:System name="fuzz"><ssd:Elements>{"".join(parts)}</ssd:Elements>'
+        + (f"<ssd:Connections>{links}</ssd:Connections>" if links else "")
+        + '<ssd:Annotations><ssc:Annotation type="org.auv-fmi.master">'
+        f'<m:CoSimulation xmlns:m="urn:auv-fmi:master"{master}/></ssc:Annotation>'
+        f"</ssd:Annotations></ssd:System><ssd:DefaultExperiment{experiment}/>"
+        "</ssd:SystemStructureDescription>\n")
+    ssd = _damage(draw, text)
+    ssv_kind = draw(mostly(["valid"], ["missing", "broken", "latin-1", "doctype"]))
+    ssv = None
+    if ssv_kind != "missing":
+        body = draw(parameter_sets())
+        xml = ('<?xml version="1.0" encoding="UTF-8"?>\n' + body.replace(
+            "<ssv:ParameterSet ", '<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/'
+            'SSP1/SystemStructureParameterValues" ', 1))
+        if ssv_kind == "broken":
+            xml = xml[: len(xml) // 2]
+        elif ssv_kind == "doctype":
+            xml = xml.replace("?>\n", '?>\n<!DOCTYPE x [<!ENTITY e "e">]>\n', 1)
+        ssv = xml.encode("latin-1", "replace") if ssv_kind == "latin-1" else xml.encode()
+    return ssd, ssv
+
+
+def _damage(draw, text: str) -> bytes:
+    """The file as written: mostly intact, sometimes cut, re-encoded or with a DOCTYPE."""
+    how = draw(mostly(["none"], ["cut", "latin-1", "utf-16", "bom", "doctype", "nul"]))
+    if how == "cut":
+        return text[: draw(st.integers(0, len(text)))].encode()
+    if how == "latin-1":
+        return text.replace("ü", "ÿ").encode("latin-1", "replace")
+    if how == "utf-16":
+        return text.encode("utf-16")
+    if how == "bom":
+        return b"\xef\xbb\xbf" + text.encode()
+    if how == "doctype":
+        return text.replace("?>\n", '?>\n<!DOCTYPE x SYSTEM "file:///etc/passwd">\n',
+                            1).encode()
+    if how == "nul":
+        return text.encode().replace(b"<ssd:Elements>", b"<ssd:Elements>\x00", 1)
+    return text.encode()
+
+
+@pytest.fixture(scope="module")
+def lab(tmp_path_factory) -> Path:
+    """Good FMUs and broken ones, side by side."""
+    folder = tmp_path_factory.mktemp("fuzz")
+    build_c_fmu("AllTypes", DATA / "alltypes_c", folder)
+    build_c_fmu("Stopper", DATA / "stopper_c", folder)
+    (folder / "notzip.fmu").write_text("not a zip archive")
+    with zipfile.ZipFile(folder / "nomd.fmu", "w") as archive:
+        archive.writestr("resources/x.txt", "no model description")
+    with zipfile.ZipFile(folder / "badmd.fmu", "w") as archive:
+        archive.writestr("modelDescription.xml", "<fmiModelDescription fmiVersion='2.0'")
+    with zipfile.ZipFile(folder / "empty.fmu", "w"):
+        pass
+    return folder
+
+
+def attempt(ssd: Path) -> str:
+    """Read, check and run ``ssd`` (at most MAX_STEPS steps): "ran" or "refused"; any
+    exception other than MasterError propagates and fails the test."""
+    try:
+        with Runner(ssd) as runner:
+            s = runner.settings
+            if s.steps <= MAX_STEPS:
+                runner.run(results_file=ssd.with_suffix(".csv"))
+                return "ran"
+        with Runner(ssd, stop_time=s.start_time + MAX_STEPS * s.step) as runner:
+            runner.run(results_file=ssd.with_suffix(".csv"))
+        return "ran"
+    except MasterError as error:
+        assert str(error).strip(), "a MasterError without a message"
+        return "refused"
+
+
+def test_no_system_file_gives_a_traceback(lab, capsys):
+    counter = itertools.count()
+    outcomes: dict[str, int] = {"ran": 0, "refused": 0}
+    began = time.monotonic()
+
+    @settings(max_examples=EXAMPLES, deadline=None, database=None, derandomize=True,
+              suppress_health_check=list(HealthCheck))
+    @given(systems())
+    def check(case):
+        ssd_bytes, ssv_bytes = case
+        folder = lab / f"case{next(counter)}"
+        folder.mkdir()
+        for fmu in lab.glob("*.fmu"):
+            (folder / fmu.name).symlink_to(fmu)
+        if ssv_bytes is not None:
+            (folder / "values.ssv").write_bytes(ssv_bytes)
+        ssd = folder / "fuzz.ssd"
+        ssd.write_bytes(ssd_bytes)
+        try:
+            outcomes[attempt(ssd)] += 1
+        finally:
+            shutil.rmtree(folder, ignore_errors=True)
+
+    check()
+    wall = time.monotonic() - began
+    total = sum(outcomes.values())
+    with capsys.disabled():
+        print(f"\nfuzz: {total} examples in {wall:.1f} s: {outcomes['ran']} ran, "
+              f"{outcomes['refused']} refused with the master's error")
+    assert total >= EXAMPLES
+    assert outcomes["ran"] >= 20 and outcomes["refused"] >= 100  # both paths exercised
