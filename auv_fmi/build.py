@@ -4,13 +4,22 @@ and resources/python_host.cfg, the Python this build ran in, which the bridge st
 native host (fmu_common/python_host.c).
 
 Each FMU is built by pythonfmu's own command line in a child process, so that the slave
-modules imported while building do not stay in this interpreter, where a later FMU load
-would reuse them instead of the FMU's own resources.
+modules imported while building do not stay in this interpreter.
+
+Every FMU runs the code it carries. All pythonfmu FMUs in a process share one
+interpreter, so a bundled package named like one the host (or another FMU) already
+imported would be taken from ``sys.modules`` instead of the FMU's resources. The build
+therefore bundles each package and the slave script under a name tagged with a hash of
+their content (``controller_fmu`` becomes e.g. ``controller_fmu_3f2a9c1e``), with the
+imports rewritten (:func:`bundle`): FMUs built from the same sources share the names
+(same code), any change gives new ones.
 """
 
 from __future__ import annotations
 
+import hashlib
 import logging
+import re
 import shutil
 import site
 import subprocess
@@ -71,6 +80,48 @@ C_FMUS = {"AUVPlantC": ROOT / "plant_fmu" / "c"}
 
 class BuildError(RuntimeError):
     """An FMU could not be built."""
+
+
+def _sources(spec: FmuSpec) -> list[tuple[str, Path]]:
+    """(name inside the FMU, file) of the script and every file of its packages."""
+    files = [(spec.script.name, spec.script)]
+    for package in spec.packages:
+        files += [(path.relative_to(package.parent).as_posix(), path)
+                  for path in sorted(package.rglob("*"))
+                  if path.is_file() and "__pycache__" not in path.parts]
+    return files
+
+
+def bundle(spec: FmuSpec, folder: Path) -> FmuSpec:
+    """A copy of ``spec``'s script and packages in ``folder``, each named with a tag that
+    is a hash of all their content, the imports of those packages rewritten to match."""
+    digest = hashlib.sha256()
+    for name, path in _sources(spec):
+        digest.update(name.encode() + b"\0" + path.read_bytes() + b"\0")
+    tag = digest.hexdigest()[:8]
+    renamed = {package.name: f"{package.name}_{tag}" for package in spec.packages}
+    pattern = re.compile(r"^(\s*(?:from|import)\s+)(" + "|".join(map(re.escape, renamed)) +
+                         r")\b", re.MULTILINE) if renamed else None
+
+    def copy(source: Path, target: Path) -> None:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        if source.suffix == ".py" and pattern is not None:
+            text = source.read_text(encoding="utf-8")
+            target.write_text(pattern.sub(lambda m: m.group(1) + renamed[m.group(2)], text),
+                              encoding="utf-8")
+        else:
+            shutil.copy2(source, target)
+
+    packages = []
+    for package in spec.packages:
+        target = folder / renamed[package.name]
+        for path in package.rglob("*"):
+            if path.is_file() and "__pycache__" not in path.parts:
+                copy(path, target / path.relative_to(package))
+        packages.append(target)
+    script = folder / f"{spec.script.stem}_{tag}.py"
+    copy(spec.script, script)
+    return FmuSpec(spec.identifier, script, tuple(packages), spec.guarded)
 
 
 def build_pythonfmu(spec: FmuSpec, out: Path, options: tuple[str, ...] = ()) -> Path:
@@ -220,6 +271,7 @@ def build_all(out: Path, specs: tuple[FmuSpec, ...] = FMUS, status_bridge: bool 
     with tempfile.TemporaryDirectory(prefix="auv_fmi_build_") as workdir:
         bridge = compile_bridge(Path(workdir)) if status_bridge else None
         for spec in specs:
+            spec = bundle(spec, Path(workdir) / spec.identifier)
             fmu = build_pythonfmu(spec, out, STATE_OPTIONS)
             if bridge is not None and spec.guarded:
                 config = python_host_config(third_party_imports(spec))
