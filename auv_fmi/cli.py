@@ -6,7 +6,6 @@ from __future__ import annotations
 import argparse
 import json
 import logging
-import math
 import os
 import sys
 import time
@@ -29,16 +28,6 @@ def parse_assignment(text: str) -> tuple[str, str]:
     return key.strip(), Text(raw)
 
 
-def _number(text: str) -> float | bool:
-    """A ``--param`` value for the in-process loop, whose parameters are all numbers."""
-    if text.strip().lower() in ("true", "false"):
-        return text.strip().lower() == "true"
-    try:
-        return float(text)
-    except ValueError:
-        raise ValueError(f"value {text!r} is not a number") from None
-
-
 def _fail(command: str, error: Exception, code: int = 1) -> int:
     print(f"auv-fmi {command}: {error.args[0] if error.args else error}", file=sys.stderr)
     return code
@@ -57,34 +46,22 @@ def _build(args: argparse.Namespace) -> int:
 
 
 # ---------------------------------------------------------------------------- run
-def _run_in_process(args: argparse.Namespace, out: Path) -> int:
-    from auv_fmi.closed_loop import Scenario, simulate, with_parameters
-    from auv_fmi.vehicles import VEHICLES, controller_for
-    from master.results import write_csv
-
-    vehicle = VEHICLES[args.vehicle]
-    scenario = Scenario(vehicle=vehicle, controller=controller_for(vehicle),
-                        stop_time=args.stop_time or 300.0, step=args.step or 0.01)
-    try:
-        scenario = with_parameters(scenario, {k: _number(v) for k, v in args.param})
-        results = simulate(scenario)
-    except (KeyError, ValueError) as error:
-        return _fail("run", error, 2)
-    write_csv(out / "results.csv", results)
-    truth = {f"plant.{k}": v for k, v in (vars(scenario.vehicle) | vars(
-        scenario.disturbance)).items()}
-    _write_info(out / "run.json", {"system": "in-process", "algorithm": "in-process",
-                          "stop_time": scenario.stop_time, "step": scenario.step,
-                          "parameters": truth})
-    print(f"in-process closed loop: {scenario.stop_time:g} s at {scenario.step:g} s, "
-          f"wrote {out / 'results.csv'}")
-    return _report(out)
-
-
 def _write_info(path: Path, info: dict) -> None:
     """``run.json`` or ``sweep.json``: how the results were made."""
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(info, indent=2, default=str) + "\n")
+
+
+def _remove_if_empty(out: Path, existed: bool) -> None:
+    """After a run that recorded nothing: no header-only results.csv, and no empty folder
+    that the run created."""
+    csv = out / "results.csv"
+    if csv.is_file():
+        with csv.open() as f:
+            if sum(1 for _ in f) <= 1:
+                csv.unlink()
+    if not existed and out.is_dir() and not any(out.iterdir()):
+        out.rmdir()
 
 
 def _run(args: argparse.Namespace) -> int:
@@ -93,15 +70,20 @@ def _run(args: argparse.Namespace) -> int:
     from master.errors import Interrupted, MasterError, SimulationError
 
     out = Path(args.out)
-    if args.in_process:
-        return _run_in_process(args, out)
+    if args.system is None and args.in_process:
+        args.system = "systems/paper.ssd"
     if args.system is None:
-        return _fail("run", ValueError("give a system file (.ssd or .ssp) or --in-process"), 2)
+        return _fail("run", ValueError("give a system file (.ssd, .ssp or .fmu)"), 2)
+    refused: tuple = ()  # errors that mean "cannot be run this way": exit 2
+    if args.in_process:
+        from auv_fmi.in_process import InProcessError, simulate
+
+        refused = (InProcessError,)
     order = args.order.replace(",", " ").split() if args.order else None
     bar = ProgressBar()
     began = time.monotonic()
+    existed = out.exists()
     try:
-        out.mkdir(parents=True, exist_ok=True)
         results = simulate(args.system, stop_time=args.stop_time, step=args.step,
                            algorithm=args.algorithm, parameters=dict(args.param),
                            parameter_files=args.parameters, order=order,
@@ -114,17 +96,26 @@ def _run(args: argparse.Namespace) -> int:
         print(f"auv-fmi run: {error}; the results up to there are in {out / 'results.csv'}",
               file=sys.stderr)
         return 130
+    except refused as error:
+        bar.close()
+        _remove_if_empty(out, existed)
+        return _fail("run", error, 2)
     except MasterError as error:
         bar.close()
         kept = ""
         csv = out / "results.csv"
-        if isinstance(error, SimulationError) and csv.is_file():
+        rows = 0
+        if csv.is_file():
             with csv.open() as f:
                 rows = sum(1 for _ in f) - 1
+        if isinstance(error, SimulationError) and rows > 0:
             kept = f" ({rows} rows recorded before the error are in {csv})"
+        elif rows <= 0:
+            _remove_if_empty(out, existed)
         return _fail("run", MasterError(f"{error.args[0]}{kept}"))
     bar.close()
     info = results.info
+    out.mkdir(parents=True, exist_ok=True)
     _write_info(out / "run.json", info)
     wall = time.monotonic() - began
     how = info["algorithm"]
@@ -138,7 +129,7 @@ def _run(args: argparse.Namespace) -> int:
         print(f"component {ended['component']} ended the simulation itself at t = "
               f"{ended['time']:g} s (fmi2Terminated); the results stop there")
     if all(name in ["time", *results.names] for name in AUV_COLUMNS):
-        return _report(out)
+        return _report(out, args.window)
     return 0
 
 
@@ -159,21 +150,19 @@ def _load(out: Path):
     return results, info.get("parameters", {})
 
 
-def _report(out: Path) -> int:
+def _report(out: Path, window: tuple[float, float | None] | None = None) -> int:
     from auv_fmi.report import run_metrics, summary, write_metrics
 
     try:
         results, parameters = _load(out)
+        metrics = run_metrics(results, parameters, window)
     except (FileNotFoundError, KeyError, ValueError) as error:
         return _fail("report", error, 2)
-    metrics = run_metrics(results, parameters)
     write_metrics(out / "metrics.json", metrics)
     print(summary(metrics))
     if "true_W_plus_sigma_w" in metrics and "mean_W_plus_sigma_w_hat" in metrics:
         print(f"true values: sigma_u {metrics['true_sigma_u']:g} N, sigma_v "
               f"{metrics['true_sigma_v']:g} N, W + sigma_w {metrics['true_W_plus_sigma_w']:g} N")
-    if math.isnan(metrics["horizontal_max"]):
-        print("(the run ends before 60 s: no errors over [60, T] s)")
     print(f"wrote {out / 'metrics.json'}")
     return 0
 
@@ -197,7 +186,7 @@ def _pack(args: argparse.Namespace) -> int:
     from master.errors import MasterError
 
     try:
-        print(f"wrote {pack(Path(args.system), Path(args.out))}")
+        print(f"wrote {pack(Path(args.system), args.out)}")
     except (MasterError, FileNotFoundError, ValueError) as error:
         return _fail("pack", error)
     return 0
@@ -219,6 +208,15 @@ def _check_native(args: argparse.Namespace) -> int:
     print(f"{args.fmu}: loads, runs and exits cleanly in a native host without Python "
           "settings")
     return 0
+
+
+def _window(text: str) -> tuple[float, float | None]:
+    from auv_fmi.metrics import parse_window
+
+    try:
+        return parse_window(text)
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(str(error)) from None
 
 
 def _variation(text: str):
@@ -244,7 +242,7 @@ def _sweep(args: argparse.Namespace) -> int:
     settings = sweeping.RunSettings(args.stop_time, args.step, args.algorithm)
     try:
         plan = sweeping.plan(systems, args.vary, args.samples, args.seed, dict(args.param),
-                             settings)
+                             settings, args.window)
     except (MasterError, ValueError, FileNotFoundError) as error:
         return _fail("sweep", error, 2)
     for system, names in plan.recorded.items():
@@ -321,25 +319,58 @@ def _plant_demo(args: argparse.Namespace) -> int:
 
 
 # ---------------------------------------------------------------------------- parser
+class _Help(argparse.HelpFormatter):
+    """Shows an option's default after its help, unless the help already says it or
+    there is none worth showing."""
+
+    def _get_help_string(self, action: argparse.Action) -> str:
+        text = action.help or ""
+        if "default" in text or not action.option_strings or action.default in (
+                None, False, True, [], argparse.SUPPRESS):
+            return text
+        return f"{text} (default: %(default)s)"
+
+
 def parser() -> argparse.ArgumentParser:
     """The argument parser of ``auv-fmi``."""
-    main = argparse.ArgumentParser(prog="auv-fmi", description=__doc__)
-    main.add_argument("-v", "--verbose", action="count", default=0,
-                      help="more log output (FMU messages at info level with -v)")
-    main.add_argument("-q", "--quiet", action="count", default=0, help="less log output")
-    commands = main.add_subparsers(dest="command", required=True)
+    from auv_fmi import __version__
 
-    build = commands.add_parser("build", help="build every FMU of the project")
+    def verbosity(parser: argparse.ArgumentParser, default) -> None:
+        parser.add_argument("-v", "--verbose", action="count", default=default,
+                            help="more log output (FMU messages at info level with -v)")
+        parser.add_argument("-q", "--quiet", action="count", default=default,
+                            help="less log output")
+
+    main = argparse.ArgumentParser(prog="auv-fmi", description=__doc__)
+    main.add_argument("--version", action="version", version=f"auv-fmi {__version__}")
+    verbosity(main, 0)
+    common = argparse.ArgumentParser(add_help=False)  # -v / -q after the subcommand too
+    verbosity(common, argparse.SUPPRESS)
+    commands = main.add_subparsers(dest="command", required=True)
+    add_parser = commands.add_parser
+
+    def window(parser: argparse.ArgumentParser) -> None:
+        parser.add_argument("--window", type=_window, metavar="START:END",
+                            help="time window of the tracking metrics [s], END empty for the "
+                                 "end of the run (default: [60, T] if the run is longer than "
+                                 "60 s, else its second half)")
+
+    def command(name: str, **kwargs) -> argparse.ArgumentParser:
+        return add_parser(name, parents=[common],
+                          formatter_class=_Help, **kwargs)
+
+    build = command("build", help="build every FMU of the project")
     build.add_argument("--out", default="fmus", help="folder for the FMUs (default: fmus)")
     build.add_argument("--no-status-bridge", dest="status_bridge", action="store_false",
                        help="keep pythonfmu's binary alone (errors then show as fmi2Discard)")
     build.set_defaults(run=_build)
 
-    run = commands.add_parser("run", help="co-simulate an SSP system (or the in-process loop)")
-    run.add_argument("system", nargs="?", help="system file, .ssd or .ssp")
+    run = command("run", help="co-simulate an SSP system or one FMU (or run it in-process)")
+    run.add_argument("system", nargs="?", help="system file (.ssd, .ssp) or one FMU (.fmu)")
     run.add_argument("--stop-time", type=float, help="default: the system's")
     run.add_argument("--step", type=float, help="communication step [s]; default: the system's")
-    run.add_argument("--algorithm", choices=("gauss-seidel", "jacobi"), default="gauss-seidel")
+    run.add_argument("--algorithm", choices=("gauss-seidel", "jacobi"), default="gauss-seidel",
+                     help="coupling algorithm")
     run.add_argument("--order", help="Gauss-Seidel order, e.g. controller,plant,reference")
     run.add_argument("--param", action="append", type=parse_assignment, default=[],
                      metavar="COMPONENT.NAME=VALUE", help="override a parameter (repeatable)")
@@ -349,13 +380,13 @@ def parser() -> argparse.ArgumentParser:
                                       "(default: every output)")
     run.add_argument("--output-interval", type=float, help="multiple of the step")
     run.add_argument("--out", default="results/run", help="output folder")
+    window(run)
     run.add_argument("--in-process", action="store_true",
-                     help="the paper scenario with the three pure cores, no FMI")
-    run.add_argument("--vehicle", choices=("do_jiang", "bluerov2"), default="do_jiang",
-                     help="with --in-process: plant parameter set (and controller damping)")
+                     help="run the system's components as their Python slaves in this "
+                          "process, no FMI (system default: systems/paper.ssd)")
     run.set_defaults(run=_run)
 
-    sweep = commands.add_parser(
+    sweep = command(
         "sweep", help="Monte Carlo sweep: many runs with sampled parameters, on dask")
     sweep.add_argument("systems", nargs="*", metavar="SYSTEM", help="system file(s)")
     sweep.add_argument("--system", action="append", default=[],
@@ -380,22 +411,24 @@ def parser() -> argparse.ArgumentParser:
     sweep.add_argument("--threshold", type=float, default=0.02,
                        help="max horizontal error counted as tracking [m] (default 0.02)")
     sweep.add_argument("--out", default="results/sweep", help="output folder")
+    window(sweep)
     sweep.set_defaults(run=_sweep)
 
-    report = commands.add_parser("report", help="tracking metrics of a run -> metrics.json")
+    report = command("report", help="tracking metrics of a run -> metrics.json")
     report.add_argument("dir")
-    report.set_defaults(run=lambda a: _report(Path(a.dir)))
+    window(report)
+    report.set_defaults(run=lambda a: _report(Path(a.dir), a.window))
 
-    plot = commands.add_parser("plot", help="the paper's figures of a run, as PNG")
+    plot = command("plot", help="the paper's figures of a run, as PNG")
     plot.add_argument("dir")
     plot.set_defaults(run=_plot)
 
-    pack = commands.add_parser("pack", help="pack a .ssd and its FMUs into one .ssp archive")
+    pack = command("pack", help="pack a .ssd and its FMUs into one .ssp archive")
     pack.add_argument("system")
     pack.add_argument("--out", required=True, help="the .ssp file to write")
     pack.set_defaults(run=_pack)
 
-    native = commands.add_parser(
+    native = command(
         "check-native", help="run an FMU in a native host (no Python) with a minimal "
                              "environment: does it load, run and exit cleanly here?")
     native.add_argument("fmu")
@@ -403,12 +436,12 @@ def parser() -> argparse.ArgumentParser:
     native.add_argument("--step", type=float, default=0.01, help="default 0.01 s")
     native.set_defaults(run=_check_native)
 
-    ablation = commands.add_parser("ablation", help="the controller's ablation table")
+    ablation = command("ablation", help="the controller's ablation table")
     ablation.add_argument("--workers", type=int, default=2)
     ablation.add_argument("--out", help="also write the table to this file")
     ablation.set_defaults(run=_ablation)
 
-    demo = commands.add_parser("plant-demo", help="simulate AUVPlant.fmu alone with fmpy")
+    demo = command("plant-demo", help="simulate AUVPlant.fmu alone with fmpy")
     demo.add_argument("--fmu", default="fmus/AUVPlant.fmu")
     demo.add_argument("--stop-time", type=float, default=60.0)
     demo.set_defaults(run=_plant_demo)

@@ -15,9 +15,13 @@ from lxml import etree
 from master.ssp import NS, parse_xml
 
 
-def pack(ssd: Path, archive: Path) -> Path:
-    """Write ``archive`` (.ssp) with ``ssd`` and everything it references."""
+def pack(ssd: Path, archive: Path | str) -> Path:
+    """Write ``archive`` (.ssp) with ``ssd`` and everything it references; an existing
+    folder, or a path ending in a separator, gets ``<system name>.ssp`` inside it."""
     ssd = Path(ssd)
+    if str(archive).endswith(("/", "\\")) or Path(archive).is_dir():
+        archive = Path(archive) / f"{ssd.stem}.ssp"
+    archive = Path(archive)
     root = parse_xml(ssd, "SystemStructureDescription.xsd")
     files: dict[str, Path] = {}
     for element in root.iter(f"{{{NS['ssd']}}}Component", f"{{{NS['ssd']}}}ParameterBinding"):

@@ -22,13 +22,14 @@ def true_values(parameters: Mapping[str, object]) -> dict[str, float]:
             if f"plant.{name}" in parameters}
 
 
-def run_metrics(results: Mapping[str, np.ndarray], parameters: Mapping[str, object]
-                ) -> dict[str, float]:
+def run_metrics(results: Mapping[str, np.ndarray], parameters: Mapping[str, object],
+                window: tuple[float, float | None] | None = None) -> dict[str, float]:
     """The metrics of ``auv-fmi report``: :func:`tracking_metrics`, the plant's true values
     of what the controller estimates (``true_<name>``, from the run's parameter values;
     W + sigma_w as one figure, the only identifiable one) and, for an adaptive controller,
-    the estimate errors ``error_<name>`` = mean estimate over the last 100 s - true value."""
-    metrics = tracking_metrics(results)
+    the estimate errors ``error_<name>`` = mean estimate over the last 100 s of the window
+    - true value. ``window``: as for :func:`tracking_metrics`."""
+    metrics = tracking_metrics(results, window)
     truth = true_values(parameters)
     if "W" in truth and "sigma_w" in truth:
         truth["W_plus_sigma_w"] = truth["W"] + truth["sigma_w"]
@@ -47,20 +48,21 @@ def write_metrics(path: Path, metrics: dict[str, float]) -> Path:
     return path
 
 
-def summary(m: dict[str, float], start: float = 60.0) -> str:
-    """Human-readable tracking summary, several lines."""
+def summary(m: dict[str, float]) -> str:
+    """Human-readable tracking summary, several lines; each figure says its window."""
+    a, b = m["window_start"], m["window_end"]
     settle = "never" if math.isnan(m["settle_time"]) else f"{m['settle_time']:.1f} s"
     lines = [
-        f"horizontal error over [{start:g}, T] s: max {m['horizontal_max']:.4f} m, "
+        f"horizontal error over [{a:g}, {b:g}] s: max {m['horizontal_max']:.4f} m, "
         f"RMS {m['horizontal_rms']:.4f} m; |z error| max {m['depth_max']:.5f} m",
         f"horizontal error below 0.01 m from: {settle}",
         f"peak thrust tau_u / tau_r / tau_w: {m['peak_tau_u']:.0f} N / {m['peak_tau_r']:.0f} "
-        f"N m / {m['peak_tau_w']:.0f} N (after {start:g} s: {m['peak_tau_u_after']:.1f} / "
+        f"N m / {m['peak_tau_w']:.0f} N (after {a:g} s: {m['peak_tau_u_after']:.1f} / "
         f"{m['peak_tau_r_after']:.1f} / {m['peak_tau_w_after']:.1f})",
     ]
     if "mean_W_plus_sigma_w_hat" in m:
         lines.append(
-        "mean estimates over the last 100 s: "
+        f"mean estimates over [{m['estimates_start']:g}, {b:g}] s: "
         f"sigma_u {m['mean_sigma_u_hat']:.3f} N, sigma_v {m['mean_sigma_v_hat']:.3f} N, "
         f"sigma_r {m['mean_sigma_r_hat']:.3f} N m, W + sigma_w "
         f"{m['mean_W_plus_sigma_w_hat']:.3f} N; masses m_u {m['mean_m_u_hat']:.1f}, "

@@ -10,6 +10,7 @@ fails is a row with its error; it does not stop the sweep.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import logging
 import math
@@ -25,6 +26,7 @@ from pathlib import Path
 
 from distributed import Client, LocalCluster, WorkerPlugin, as_completed, get_worker
 
+from auv_fmi.metrics import check_window
 from auv_fmi.pack import pack
 from auv_fmi.report import run_metrics
 from auv_fmi.sampling import Variation, parameter_sets
@@ -116,15 +118,18 @@ class SweepPlan:
     parameter_sets: dict[str, list[dict[str, object]]] = field(default_factory=dict)
     #: per system: the variables each run records (component.variable)
     recorded: dict[str, list[str]] = field(default_factory=dict)
+    #: the metric window (start, end or None for the end of the run); None: the default
+    window: tuple[float, float | None] | None = None
 
 
 def plan(systems: list[str | Path], variations: list[Variation], samples: int, seed: int,
-         fixed: dict[str, object] | None = None, settings: RunSettings = RunSettings()
-         ) -> SweepPlan:
-    """Check the systems, the varied and fixed parameters and the settings, and draw the
-    parameter sets (the same unit draws for every system), before any worker starts."""
+         fixed: dict[str, object] | None = None, settings: RunSettings = RunSettings(),
+         window: tuple[float, float | None] | None = None) -> SweepPlan:
+    """Check the systems, the varied and fixed parameters, the settings and the metric
+    window, and draw the parameter sets (the same unit draws for every system), before
+    any worker starts."""
     result = SweepPlan([str(s) for s in systems], variations, samples, seed, dict(fixed or {}),
-                       settings)
+                       settings, window=window)
     if not systems:
         raise ValueError("give at least one system")
     if len(set(result.systems)) != len(result.systems):
@@ -136,6 +141,7 @@ def plan(systems: list[str | Path], variations: list[Variation], samples: int, s
                     parameter_sets(variations, nominals, samples, seed)]
             runner.bind(sets[0])  # types and causalities, as each run will check them
             result.recorded[system] = [str(e) for e in runner.record]
+            check_window(window, runner.settings.start_time, runner.settings.stop_time)
         result.parameter_sets[system] = sets
     return result
 
@@ -163,12 +169,14 @@ def cluster(workers: int | None, scheduler: str | None) -> Iterator[Client]:
         yield client
 
 
-def execute(sweep: SweepPlan, client: Client, metrics: Metrics = run_metrics
+def execute(sweep: SweepPlan, client: Client, metrics: Metrics | None = None
             ) -> Iterator[dict]:
     """Run every (system, sample) on the cluster; yield one row per run as it completes
     (``system``, ``run``, the parameter values, ``status``, ``error``, the ``metrics``,
-    default those of ``auv-fmi report``). Runs not yet done when the caller stops
-    iterating are cancelled."""
+    default those of ``auv-fmi report`` over the plan's window). Runs not yet done when
+    the caller stops iterating are cancelled."""
+    if metrics is None:
+        metrics = functools.partial(run_metrics, window=sweep.window)
     client.register_plugin(RunnerCache(), name=PLUGIN)
     futures = {}
     token = uuid.uuid4().hex[:8]  # task keys unique to this sweep on a shared cluster

@@ -61,16 +61,28 @@ def rank_correlation(x: np.ndarray, y: np.ndarray) -> float:
     return float(np.corrcoef(rx, ry)[0, 1])
 
 
+def _window(rows: list[dict]) -> str:
+    """The metric window of successful runs, as text ("[60, 300] s")."""
+    spans = {(r.get("window_start"), r.get("window_end")) for r in rows
+             if r.get("window_start") is not None}
+    if len(spans) == 1:
+        a, b = spans.pop()
+        return f"[{a:g}, {b:g}] s"
+    return "each run's own window (see runs.csv: window_start, window_end)" if spans else \
+        "no window (no successful run)"
+
+
 def summary_tables(rows: list[dict], parameters: list[str], threshold: float = 0.02) -> str:
-    """Markdown: per system, the share of runs whose max horizontal error over [60, T] s
-    is below ``threshold`` (failed runs count as not below), its distribution, the worst
-    run with its parameter values, and the rank correlation of the error with each
-    parameter (which one drives it)."""
+    """Markdown: per system, the metric window, the share of runs whose max horizontal
+    error over it is below ``threshold`` (failed runs count as not below), its
+    distribution, the worst run with its parameter values, and the rank correlation of
+    the error with each parameter (which one drives it)."""
     parts = []
     for system, group in _by_system(rows).items():
         ok = [r for r in group if r["status"] == "ok"]
         usable = [r for r in ok if not math.isnan(r["horizontal_max"])]
-        lines = [f"### {system}", "", "| runs | failed | max horiz. error < "
+        lines = [f"### {system}", "", f"Errors over {_window(ok)}.", "",
+                 "| runs | failed | max horiz. error < "
                  f"{threshold:g} m | median [m] | 95th percentile [m] | worst [m] |",
                  "|---|---|---|---|---|---|"]
         if usable:
@@ -95,6 +107,9 @@ def summary_tables(rows: list[dict], parameters: list[str], threshold: float = 0
         else:
             lines.append(f"| {len(group)} | {len(group) - len(ok)} | 0 of {len(group)} | - | "
                          "- | - |")
+            lines.append("\nNo run gave a max horizontal error: "
+                         + ("every run failed (below)." if not ok else
+                            "the metric window holds no row of these runs."))
         failures = [r for r in group if r["status"] != "ok"]
         for r in failures[:5]:
             lines.append(f"\nFailed run #{r['run']}: {r.get('error', '')}")
@@ -125,7 +140,8 @@ def plot_sweep(rows: list[dict], path: Path, threshold: float = 0.02) -> Path:
                label=f"{threshold:g} m")
     ax.set_xscale("log")
     ax.set_ylim(0.0, 1.02)
-    ax.set_xlabel("max horizontal error over [60, T] s [m]")
+    ax.set_xlabel(f"max horizontal error over {_window([r for r in rows if r['status'] == 'ok'])}"
+                  " [m]")
     ax.set_ylabel("share of runs")
     ax.set_title("tracking error, empirical CDF")
     ax.legend(fontsize=8)

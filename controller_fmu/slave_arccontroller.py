@@ -12,6 +12,7 @@ from dataclasses import fields
 from controller_fmu.core import INPUT_UNITS, OUTPUTS, REFERENCE_INPUTS, STATE_INPUTS
 from controller_fmu.core import ARCController as ARCCore
 from controller_fmu.parameters import BOOLEAN_NAMES, THETA_UNITS, ARCParameters, description
+from fmu_common.slave import PAPER_EXPERIMENT
 from fmu_common.slave import GuardedSlave as Fmi2Slave  # pythonfmu finds "(Fmi2Slave):"
 from fmu_common.validate import check_inputs
 
@@ -36,6 +37,8 @@ INPUTS = STATE_INPUTS + REFERENCE_INPUTS
 
 class ARCController(Fmi2Slave):
     """Adaptive robust trajectory-tracking controller, paper Section III."""
+
+    default_experiment = PAPER_EXPERIMENT
 
     author = "auv-fmi"
     description = "ARC + backstepping trajectory tracking for an underactuated 4-DOF AUV"

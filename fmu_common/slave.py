@@ -27,10 +27,22 @@ import traceback
 from abc import abstractmethod
 from dataclasses import fields
 
-from pythonfmu import Boolean, Fmi2Causality, Fmi2Initial, Fmi2Slave, Fmi2Variability, Real
+from pythonfmu import (
+    Boolean,
+    DefaultExperiment,
+    Fmi2Causality,
+    Fmi2Initial,
+    Fmi2Slave,
+    Fmi2Variability,
+    Real,
+)
 from pythonfmu.enums import Fmi2Status
 
 from fmu_common.validate import InputError, ParameterError
+
+#: The paper's scenario (Section IV): 300 s at a communication step of 0.01 s, for the
+#: DefaultExperiment of the project's FMUs (so that `fmpy simulate` runs it as it is).
+PAPER_EXPERIMENT = DefaultExperiment(start_time=0.0, stop_time=300.0, step_size=0.01)
 
 #: Value reference, outside every model's range, through which the status bridge reads the
 #: slave's status (an fmi2Status as Integer). It is not listed in modelDescription.xml.

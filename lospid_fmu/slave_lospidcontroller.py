@@ -4,6 +4,7 @@ does not use are accepted and ignored), so that an SSP file swaps one for the ot
 from dataclasses import fields
 
 from controller_fmu.core import INPUT_UNITS, REFERENCE_INPUTS, STATE_INPUTS
+from fmu_common.slave import PAPER_EXPERIMENT
 from fmu_common.slave import GuardedSlave as Fmi2Slave  # pythonfmu finds "(Fmi2Slave):"
 from fmu_common.validate import check_inputs
 from lospid_fmu.core import LOSPIDController as LOSPIDCore
@@ -19,6 +20,8 @@ INPUTS = STATE_INPUTS + REFERENCE_INPUTS
 
 class LOSPIDController(Fmi2Slave):
     """LOS guidance + PID autopilots (surge speed, heading, depth)."""
+
+    default_experiment = PAPER_EXPERIMENT
 
     author = "auv-fmi"
     description = "Line-of-sight guidance with PID autopilots: a baseline for ARCController"

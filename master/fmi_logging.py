@@ -27,8 +27,11 @@ from fmpy.fmi2 import (
 from fmpy.fmi2 import free as _free
 from fmpy.logging import addLoggerProxy
 
-LEVELS = {0: logging.INFO, 1: logging.WARNING, 2: logging.WARNING, 3: logging.ERROR,
-          4: logging.CRITICAL, 5: logging.INFO}
+#: logging level per fmi2Status. An FMU's error and fatal messages go to INFO: the
+#: master's SimulationError for the failed call quotes them, so by default they are shown
+#: once, in that error (and with -v also as they arrive).
+LEVELS = {0: logging.INFO, 1: logging.WARNING, 2: logging.WARNING, 3: logging.INFO,
+          4: logging.INFO, 5: logging.INFO}
 STATUS_NAMES = ("ok", "warning", "discard", "error", "fatal", "pending")
 
 _LOGS: dict[int, FmuLog] = {}

@@ -25,9 +25,19 @@ def write_csv(path: Path, results: dict[str, np.ndarray]) -> Path:
     return path
 
 
+def _column_name(header: str) -> str:
+    """``component.variable`` for a column header: ours as it is, ecos's
+    ``component::variable[REAL]`` translated."""
+    name = header.strip()
+    if "::" in name:
+        component, variable = name.split("::", 1)
+        name = f"{component.strip()}.{variable.split('[')[0].strip()}"
+    return name
+
+
 def read_csv(path: Path) -> dict[str, np.ndarray]:
-    """Read a results file written by :func:`write_csv` or by the master: a float64 array
-    per numeric column, an array of str per String (quoted) column."""
+    """Read a results file written by :func:`write_csv`, by the master or by ecos: a
+    float64 array per numeric column, an array of str per String (quoted) column."""
     import csv
 
     with open(path, newline="", encoding="utf-8") as f:
@@ -38,7 +48,7 @@ def read_csv(path: Path) -> dict[str, np.ndarray]:
             rows = list(csv.reader(f, quoting=csv.QUOTE_NONNUMERIC))
         except (ValueError, csv.Error) as error:  # an unquoted value that is no number
             raise ValueError(f"{path}: not a results file: {error}") from None
-    names = [name.strip() for name in header]
+    names = [_column_name(name) for name in header]
     for number, row in enumerate(rows, start=2):
         if len(row) != len(names):
             raise ValueError(f"{path}, line {number}: {len(row)} values for {len(names)} "

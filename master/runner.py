@@ -15,7 +15,7 @@ import tempfile
 from collections.abc import Callable, Mapping
 from pathlib import Path
 
-from master.errors import SimulationError, SystemFileError
+from master.errors import ConfigurationError, SimulationError, SystemFileError
 from master.ordering import check_order, gauss_seidel_order
 from master.recorder import Recorder, Results
 from master.simulation import (
@@ -59,6 +59,9 @@ class Runner:
             for path in parameter_files:
                 overrides |= read_ssv(Path(path))
             self.bindings = self.bind(overrides)
+            if order is not None and algorithm == "jacobi":
+                raise ConfigurationError("an order applies to Gauss-Seidel only: Jacobi "
+                                         "steps every component from the same outputs")
             if order is None:
                 order = self.description.order
             self.order = check_order(self.description, list(order)) if order else \

@@ -9,6 +9,8 @@ access, and archives are unpacked only inside the run's own folder.
 
 from __future__ import annotations
 
+import functools
+import math
 import zipfile
 from pathlib import Path, PurePosixPath
 
@@ -57,14 +59,27 @@ def parse_xml(path: Path, schema: str | None = None) -> etree._Element:
                               "in SSP files")
     root = tree.getroot()
     if schema is not None:
-        from fmpy.ssp.ssd import validate_tree
-
-        try:
-            validate_tree(root, schema)
-        except Exception as error:
-            raise SystemFileError(f"{path}: does not follow the SSP 1.0 schema: "
-                                  f"{error}") from None
+        validator = _schema(schema)
+        if not validator.validate(root):
+            problems = [f"line {e.line}: {_short(e.message)}" for e in validator.error_log]
+            raise SystemFileError(f"{path}: does not follow the SSP 1.0 schema ({schema}): "
+                                  + "; ".join(problems[:5]))
     return root
+
+
+@functools.cache
+def _schema(name: str) -> etree.XMLSchema:
+    """The SSP 1.0 schema ``name`` that fmpy ships, parsed once."""
+    import fmpy.ssp
+
+    return etree.XMLSchema(file=str(Path(fmpy.ssp.__file__).parent / "schema" / name))
+
+
+def _short(message: str) -> str:
+    """A schema message with the SSP namespaces written as their usual prefixes."""
+    for prefix, uri in NS.items():
+        message = message.replace(f"{{{uri}}}", f"{prefix}:")
+    return message
 
 
 def extract_archive(archive: Path, folder: Path) -> Path:
@@ -192,12 +207,37 @@ def _master_settings(system: etree._Element, where: str) -> tuple[float | None, 
     return None, None
 
 
+def read_fmu(path: Path) -> SystemDescription:
+    """An FMU given alone: a system of one component, named by the FMU's model
+    identifier, with the FMU's default experiment (as fmpy: stop time 1 s if it has
+    none, and a step of 10^(round(log10(horizon)) - 3) s)."""
+    from master.validation import load_description
+
+    path = Path(path)
+    description = load_description(path.stem, path)
+    name = description.coSimulation.modelIdentifier
+    experiment = description.defaultExperiment
+    start = float(experiment.startTime) if experiment and experiment.startTime else 0.0
+    stop = float(experiment.stopTime) if experiment and experiment.stopTime else start + 1.0
+    if experiment and experiment.stepSize:
+        step = float(experiment.stepSize)
+    elif stop > start:
+        step = 10.0 ** (round(math.log10(stop - start)) - 3)
+    else:
+        step = None
+    return SystemDescription(name, path, {name: Component(name, path)}, [], start_time=start,
+                             stop_time=stop, step=step)
+
+
 def read_system(path: Path, workdir: Path) -> SystemDescription:
-    """Read the system in ``path`` (``.ssd`` or ``.ssp``; an archive is unpacked into
-    ``workdir``). FMU and ``.ssv`` sources are relative to the ``.ssd`` file."""
+    """Read the system in ``path``: an ``.ssd`` or ``.ssp`` (an archive is unpacked into
+    ``workdir``; FMU and ``.ssv`` sources are relative to the ``.ssd`` file), or an FMU
+    alone (:func:`read_fmu`)."""
     path = Path(path)
     if not path.is_file():
         raise SystemFileError(f"system file {path} does not exist")
+    if path.suffix.lower() == ".fmu":
+        return read_fmu(path)
     ssd = extract_archive(path, workdir) if path.suffix.lower() == ".ssp" else path
     where = str(path)
     root = parse_xml(ssd, "SystemStructureDescription.xsd")

@@ -6,6 +6,7 @@ interpreter, and two slave modules of the same name cannot both load.
 
 from dataclasses import fields
 
+from fmu_common.slave import PAPER_EXPERIMENT
 from fmu_common.slave import GuardedSlave as Fmi2Slave  # pythonfmu finds "(Fmi2Slave):"
 from fmu_common.validate import check_inputs
 from plant_fmu.core import STATE_NAMES, AUVPlantModel, Disturbance, VehicleParameters
@@ -47,6 +48,8 @@ PARAMETER_DESCRIPTIONS = {
 
 class AUVPlant(Fmi2Slave):
     """Underactuated 4-DOF AUV, paper eqs (1)-(4); RK4 with internal step <= h_max."""
+
+    default_experiment = PAPER_EXPERIMENT
 
     author = "auv-fmi"
     description = "Underactuated 4-DOF AUV (surge, sway, yaw, heave), paper eqs (1)-(4)"

@@ -1,6 +1,7 @@
 """pythonfmu slave ``HelixReference``: publishes reference_fmu.core.Helix at the end of
 every step (and at the start time after initialisation)."""
 
+from fmu_common.slave import PAPER_EXPERIMENT
 from fmu_common.slave import GuardedSlave as Fmi2Slave  # pythonfmu finds "(Fmi2Slave):"
 from reference_fmu.core import OUTPUT_NAMES, Helix
 
@@ -18,6 +19,8 @@ ORDER = {"": ("", "m"), "d": ("first derivative of ", "m/s"),
 
 class HelixReference(Fmi2Slave):
     """Reference trajectory X_d(t) of the paper's Section IV, with derivatives up to third."""
+
+    default_experiment = PAPER_EXPERIMENT
 
     author = "auv-fmi"
     description = "Helical reference trajectory and its first three derivatives"

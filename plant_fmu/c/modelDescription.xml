@@ -56,7 +56,7 @@
     <Category name="logStatusError"/>
     <Category name="logAll"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
+  <DefaultExperiment startTime="0" stopTime="300" stepSize="0.01"/>
   <ModelVariables>
     <ScalarVariable name="m_u" valueReference="0" causality="parameter" variability="fixed" description="surge mass incl. added mass [kg]" initial="exact">
       <Real unit="kg" start="215.0"/>

@@ -1,0 +1,171 @@
+"""``auv-fmi run --in-process``: a system file run without FMI.
+
+Every component is the slave class whose code its FMU carries (plant_fmu.slave_auvplant,
+...), instantiated in this process from this checkout; the system's bindings, the
+``.ssv`` files and the run's values are set on it, and it is connected, initialised,
+stepped and recorded exactly as the co-simulation master does (same settings, Jacobi or
+Gauss-Seidel order, recorded variables and output interval, start values in the FMI
+state they belong to). Values pass between the components as Python floats, which is
+what the master passes through C doubles, so the results equal the co-simulation's bit
+for bit (tests/test_in_process.py). The FMUs' model descriptions are still read: they
+are the components' interface that the system file is checked against.
+
+A component whose FMU has no Python slave here (AUVPlantC, a third-party FMU) cannot run
+in-process: that is an :class:`InProcessError`, as is anything else the loop cannot do.
+"""
+
+from __future__ import annotations
+
+import importlib
+import logging
+from collections.abc import Callable, Mapping
+from pathlib import Path
+
+from master import Runner
+from master.errors import MasterError, SimulationError
+from master.recorder import Recorder, Results
+from master.simulation import effective_parameters
+
+#: model identifier -> (module, class) of the slave whose code that FMU carries
+SLAVES = {
+    "AUVPlant": ("plant_fmu.slave_auvplant", "AUVPlant"),
+    "HelixReference": ("reference_fmu.slave_helixreference", "HelixReference"),
+    "ARCController": ("controller_fmu.slave_arccontroller", "ARCController"),
+    "LOSPIDController": ("lospid_fmu.slave_lospidcontroller", "LOSPIDController"),
+}
+LEVELS = {0: logging.INFO, 1: logging.WARNING, 2: logging.WARNING, 3: logging.INFO,
+          4: logging.INFO}
+
+
+class InProcessError(MasterError):
+    """A system or an option that the in-process loop cannot honour."""
+
+
+class Component:
+    """One slave object, driven the way the FMU's binary drives it."""
+
+    def __init__(self, name: str, identifier: str):
+        if identifier not in SLAVES:
+            raise InProcessError(
+                f"component {name}: its FMU ({identifier}) has no Python slave in this "
+                f"project to run in-process (in-process: {', '.join(SLAVES)}); run the "
+                "co-simulation instead")
+        module, cls = SLAVES[identifier]
+        self.name = name
+        self.slave = getattr(importlib.import_module(module), cls)(instance_name=name)
+        self.variables = {v.name: v for v in self.slave.vars.values()}
+        self.logger = logging.getLogger(f"master.fmu.{name}")
+        self.messages: list[tuple[int, str]] = []
+
+    def set(self, values: Mapping[str, object]) -> None:
+        for name, value in values.items():
+            self.variables[name].setter(value)
+
+    def get(self, name: str) -> object:
+        return self.variables[name].getter()
+
+    def call(self, what: str, function: Callable, *args, time: float | None = None) -> None:
+        """Run a slave method; fail as the master does when the FMU would return
+        fmi2Error (the slave's status), quoting the slave's messages."""
+        done = function(*args)
+        for entry in self.slave.log_queue:
+            status = int(entry.status)
+            self.messages.append((status, entry.msg))
+            self.logger.log(LEVELS.get(status, logging.INFO), "[%s] %s", self.name, entry.msg)
+        self.slave.log_queue.clear()
+        if int(self.slave._status) >= 3 or done is False:
+            at = f" at t = {time:.6g} s" if time is not None else ""
+            said = [m for s, m in self.messages if s >= 1][-3:]
+            detail = ("; the FMU said: " + " | ".join(said)) if said else ""
+            label = "Error" if int(self.slave._status) >= 3 else "Discard"
+            raise SimulationError(f"component {self.name}: {what} failed{at} with "
+                                  f"fmi2{label}{detail}", self.name, time)
+
+
+def simulate(system: str | Path, stop_time: float | None = None, step: float | None = None,
+             algorithm: str = "gauss-seidel", parameters: Mapping[str, object] | None = None,
+             parameter_files: list[str | Path] = (), order: list[str] | None = None,
+             record: list[str] | None = None, output_interval: float | None = None,
+             results_file: str | Path | None = None, keep: bool = True,
+             progress: Callable[[float, float, float], None] | None = None) -> Results:
+    """:func:`master.simulate` for a system of this project's FMUs, without FMI."""
+    with Runner(system, stop_time, step, None, algorithm, parameter_files, record,
+                output_interval, order) as runner:
+        bindings = runner.bind(parameters)
+        components = {name: Component(name, runner.checked.descriptions[name]
+                                      .coSimulation.modelIdentifier)
+                      for name in runner.description.components}
+        return _run(runner, components, bindings, results_file, keep, progress)
+
+
+def _run(runner: Runner, components: dict[str, Component],
+         bindings: dict[str, dict[str, object]], results_file, keep, progress) -> Results:
+    s = runner.settings
+    checked = runner.checked
+    into: dict[str, list] = {name: [] for name in components}
+    for c in runner.description.connections:
+        real = checked.variable(c.end).type == "Real"
+        into[c.end.component].append((c.end.variable, components[c.start.component],
+                                      c.start.variable, c.factor, c.offset, real))
+
+    def write(name: str) -> None:  # as through C: a Real becomes a Python float
+        target = components[name]
+        for variable, source, output, factor, offset, real in into[name]:
+            value = source.get(output)
+            target.variables[variable].setter(float(value) * factor + offset if real
+                                              else value)
+
+    convert = {"Real": float, "Integer": int, "Enumeration": int, "Boolean": bool,
+               "String": str}
+    record = [(components[e.component], e.variable, convert[checked.variable(e).type])
+              for e in runner.record]
+
+    def row() -> list:
+        return [kind(c.get(v)) for c, v, kind in record]
+
+    recorder = Recorder([str(e) for e in runner.record], s.steps // s.output_every + 1,
+                        Path(results_file) if results_file else None, keep,
+                        [checked.variable(e).type for e in runner.record])
+    try:
+        for name, component in components.items():  # start values, as the master sets them
+            variables = checked.variables[name]
+            component.set({k: v for k, v in bindings[name].items()
+                           if variables[k].causality != "input"})
+            component.slave.setup_experiment(s.start_time, s.stop_time, None)
+        for name, component in components.items():
+            component.slave.enter_initialization_mode()
+            component.set({k: v for k, v in bindings[name].items()
+                           if checked.variables[name][k].causality == "input"})
+        for phase in ("in", "after"):
+            for name in components:
+                write(name)
+            if phase == "in":
+                for component in components.values():
+                    component.call("fmi2ExitInitializationMode",
+                                   component.slave.exit_initialization_mode, time=s.start_time)
+        recorder.record(s.start_time, row())
+        jacobi = s.algorithm == "jacobi"
+        order = [(name, components[name]) for name in runner.order]
+        for k in range(s.steps):
+            t, t_next = s.time(k), s.time(k + 1)
+            h = t_next - t
+            if jacobi:
+                for name, _ in order:
+                    write(name)
+            for name, component in order:
+                if not jacobi:
+                    write(name)
+                component.call("fmi2DoStep", component.slave.do_step, t, h, time=t)
+            if (k + 1) % s.output_every == 0:
+                recorder.record(t_next, row())
+            if progress is not None:
+                progress(t_next, s.start_time, s.stop_time)
+        for component in components.values():
+            component.slave.terminate()
+    finally:
+        recorder.close()
+    info = {"system": str(runner.description.source), "algorithm": s.algorithm,
+            "in_process": True, "start_time": s.start_time, "stop_time": s.stop_time,
+            "step": s.step, "output_interval": s.step * s.output_every, "order": runner.order,
+            "parameters": effective_parameters(checked, bindings)}
+    return recorder.results(info)
