@@ -1,3 +1,23 @@
-"""auv-fmi: FMI 2.0 co-simulation of adaptive robust AUV trajectory tracking."""
+"""auv-fmi: FMI 2.0 co-simulation of adaptive robust AUV trajectory tracking.
+
+The Python API (docs/python.md):
+
+- :func:`simulate` a system file or one FMU with fmpy's argument names; the result is a
+  NumPy structured array, as ``fmpy.simulate_fmu`` returns;
+- :func:`variables` of a system or an FMU, with causality, unit, start, bounds, value;
+- :func:`tracking_metrics` and :func:`run_metrics` of a result, over a time window;
+- :func:`plot_figures`: the paper's Figs. 2-4 and the thrusts, as PNG files.
+
+:func:`master.simulate` and :class:`master.Runner` give the richer
+:class:`master.Results` and reuse the loaded FMUs across runs.
+"""
+
+from auv_fmi.api import simulate, variables
+from auv_fmi.metrics import default_window, tracking_metrics
+from auv_fmi.plots import plot_all as plot_figures
+from auv_fmi.report import run_metrics, true_values
 
 __version__ = "0.1.0"
+
+__all__ = ["__version__", "default_window", "plot_figures", "run_metrics", "simulate",
+           "tracking_metrics", "true_values", "variables"]

@@ -1,5 +1,5 @@
-"""Command line: ``auv-fmi build | run | sweep | report | plot | pack | check-native |
-ablation | plant-demo``."""
+"""Command line: ``auv-fmi build | run | sweep | report | plot | pack | info |
+check-native | ablation | plant-demo``."""
 
 from __future__ import annotations
 
@@ -124,7 +124,7 @@ def _run(args: argparse.Namespace) -> int:
     print(f"{info['system']}: {how}, "
           f"{info['stop_time'] - info['start_time']:g} s at {info['step']:g} s in "
           f"{wall:.1f} s wall; wrote {out / 'results.csv'}")
-    if "ended_by" in info:
+    if "component" in info.get("ended_by", {}):
         ended = info["ended_by"]
         print(f"component {ended['component']} ended the simulation itself at t = "
               f"{ended['time']:g} s (fmi2Terminated); the results stop there")
@@ -207,6 +207,31 @@ def _check_native(args: argparse.Namespace) -> int:
             "FMU's messages are above"))
     print(f"{args.fmu}: loads, runs and exits cleanly in a native host without Python "
           "settings")
+    return 0
+
+
+def _info(args: argparse.Namespace) -> int:
+    from auv_fmi.api import variables
+    from master.errors import MasterError
+
+    try:
+        rows = variables(args.system)
+    except MasterError as error:
+        return _fail("info", error)
+    if args.causality:
+        rows = [r for r in rows if r["causality"] == args.causality]
+    columns = ("name", "type", "causality", "variability", "unit", "value", "min", "max")
+    for component in dict.fromkeys(r["component"] for r in rows):
+        group = [r for r in rows if r["component"] == component]
+        counts = {}
+        for r in group:
+            counts[r["causality"]] = counts.get(r["causality"], 0) + 1
+        print(f"{component}: " + ", ".join(f"{n} {c}" for c, n in counts.items()))
+        cells = [[("" if r[c] is None else str(r[c])) for c in columns] for r in group]
+        widths = [max(len(c), *(len(row[i]) for row in cells)) for i, c in enumerate(columns)]
+        print("  " + "  ".join(c.ljust(w) for c, w in zip(columns, widths)).rstrip())
+        for row in cells:
+            print("  " + "  ".join(v.ljust(w) for v, w in zip(row, widths)).rstrip())
     return 0
 
 
@@ -428,6 +453,14 @@ def parser() -> argparse.ArgumentParser:
     pack.add_argument("--out", required=True, help="the .ssp file to write")
     pack.set_defaults(run=_pack)
 
+    info = command("info", help="list the components and variables of a system or an FMU: "
+                                "causality, type, unit, value, bounds")
+    info.add_argument("system", help="system file (.ssd, .ssp) or one FMU (.fmu)")
+    info.add_argument("--causality", choices=("parameter", "calculatedParameter", "input",
+                                              "output", "local", "independent"),
+                      help="only variables of this causality")
+    info.set_defaults(run=_info)
+
     native = command(
         "check-native", help="run an FMU in a native host (no Python) with a minimal "
                              "environment: does it load, run and exit cleanly here?")
@@ -472,9 +505,14 @@ def entry() -> None:
         code = exit_.code if isinstance(exit_.code, int) else (0 if exit_.code is None else 2)
     except KeyboardInterrupt:
         code = 130
+    except BrokenPipeError:  # the reader went away (auv-fmi info ... | head): not an error
+        code = 0
     logging.shutdown()
-    sys.stdout.flush()
-    sys.stderr.flush()
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (BrokenPipeError, ValueError):
+            pass
     os._exit(code)
 
 

@@ -16,6 +16,7 @@ from collections.abc import Callable, Mapping
 from pathlib import Path
 
 from master.errors import ConfigurationError, SimulationError, SystemFileError
+from master.inputs import InputSeries
 from master.ordering import check_order, gauss_seidel_order
 from master.recorder import Recorder, Results
 from master.simulation import (
@@ -110,19 +111,27 @@ class Runner:
 
     def run(self, parameters: Mapping[str, object] | None = None,
             results_file: str | Path | None = None, keep: bool = True,
-            progress: Progress | None = None) -> Results:
+            progress: Progress | None = None, inputs=None) -> Results:
         """One co-simulation with ``parameters`` ({"component.variable": value}).
 
         With ``results_file`` the rows are streamed to that CSV as the run goes; with
-        ``keep=False`` no rows are kept in memory. ``Results.info`` tells how the run was
-        made (settings, order, every parameter's value)."""
+        ``keep=False`` no rows are kept in memory. ``progress(time, start, stop)`` is
+        called after every step; returning False ends the run there (normally).
+        ``inputs``: a structured array of time series for inputs (master.inputs).
+        ``Results.info`` tells how the run was made (settings, order, every parameter's
+        value, and ``ended_by`` if it ended early)."""
         bindings = self.bind(parameters)
+        series = None
+        if inputs is not None:
+            connected = {c.end for c in self.description.connections}
+            series = InputSeries(inputs, self.checked, connected)
         s = self.settings
         recorder = Recorder([str(e) for e in self.record], s.steps // s.output_every + 1,
                             Path(results_file) if results_file else None, keep,
                             [self.checked.variable(e).type for e in self.record])
         try:
             simulation = self._ready()
+            simulation.use_inputs(series)
             self.runs += 1
             with StopOnInterrupt(simulation):
                 simulation.run(recorder, progress, bindings)
@@ -136,8 +145,7 @@ class Runner:
             "parameters": effective_parameters(self.checked, bindings),
         }
         if simulation.ending is not None:
-            info["ended_by"] = {"component": simulation.ending.component,
-                                "time": simulation.ending.time}
+            info["ended_by"] = simulation.ending.info()
         return recorder.results(info)
 
     def close(self) -> None:
@@ -161,8 +169,9 @@ def simulate(system: str | Path, stop_time: float | None = None, step: float | N
              parameter_files: list[str | Path] = (), record: list[str] | None = None,
              output_interval: float | None = None, order: list[str] | None = None,
              results_file: str | Path | None = None, keep: bool = True,
-             progress: Progress | None = None) -> Results:
-    """Run the SSP system in ``system`` (``.ssd`` or ``.ssp``) once and return its results.
+             progress: Progress | None = None, inputs=None) -> Results:
+    """Run the SSP system in ``system`` (``.ssd``, ``.ssp``, or one ``.fmu``) once and
+    return its results.
 
     ``parameters`` ({"component.variable": value}) override the ``.ssv`` files of
     ``parameter_files``, which override the system's own bindings. ``record`` lists the
@@ -173,4 +182,4 @@ def simulate(system: str | Path, stop_time: float | None = None, step: float | N
     """
     with Runner(system, stop_time, step, start_time, algorithm, parameter_files, record,
                 output_interval, order) as runner:
-        return runner.run(parameters, results_file, keep, progress)
+        return runner.run(parameters, results_file, keep, progress, inputs)

@@ -14,6 +14,7 @@ from pathlib import Path
 from fmpy import extract
 
 from master.errors import ConfigurationError, Interrupted, SimulationError
+from master.inputs import InputSeries
 from master.recorder import Recorder
 from master.slaves import Slave, ValueBuffer
 from master.system import Endpoint, SystemDescription
@@ -26,11 +27,17 @@ RECORDABLE = ("Real", "Integer", "Enumeration", "Boolean", "String")
 
 @dataclass(frozen=True)
 class Ending:
-    """An FMU ended the simulation itself (fmi2Discard with fmi2Terminated true) at
-    ``time``, the last time it reached."""
+    """The run ended before its stop time, at ``time``: the FMU ``component`` ended the
+    simulation itself (fmi2Discard with fmi2Terminated true; ``time`` is the last time it
+    reached), or, with ``component`` None, the caller's progress callback returned False."""
 
-    component: str
+    component: str | None
     time: float
+
+    def info(self) -> dict:
+        if self.component is None:
+            return {"callback": "returned False", "time": self.time}
+        return {"component": self.component, "time": self.time}
 
 
 class _Ended(Exception):  # noqa: N818 - control flow inside Simulation, not an error
@@ -155,6 +162,40 @@ class Simulation:
         #: set when an FMU ended the last run itself (see :class:`Ending`)
         self.ending: Ending | None = None
         self._plan(record)
+        self.inputs: InputSeries | None = None
+        self._input_buffers: dict[str, list[tuple[ValueBuffer, list[Endpoint]]]] = {}
+        self._input_values: tuple[float, dict] | None = None
+
+    def use_inputs(self, inputs: InputSeries | None) -> None:
+        """Input time series for the next runs (None: none)."""
+        self.inputs = inputs
+        self._input_buffers = {}
+        if inputs is None:
+            return
+        groups: dict[tuple[str, str], list[Endpoint]] = {}
+        for endpoint in inputs.columns:
+            kind = self.checked.variable(endpoint).type
+            groups.setdefault((endpoint.component, kind), []).append(endpoint)
+        for (name, kind), endpoints in groups.items():
+            slave = self.slaves[name]
+            refs = [slave.variables[e.variable].valueReference for e in endpoints]
+            self._input_buffers.setdefault(name, []).append(
+                (ValueBuffer(slave, kind, refs), endpoints))
+        self._input_values: tuple[float, dict] | None = None
+
+    def _apply_inputs(self, name: str, time: float) -> None:
+        """Set the component's inputs from the time series at ``time``."""
+        groups = self._input_buffers.get(name)
+        if not groups:
+            return
+        if self._input_values is None or self._input_values[0] != time:
+            self._input_values = (time, self.inputs.values_at(time))
+        values = self._input_values[1]
+        for buffer, endpoints in groups:
+            for j, endpoint in enumerate(endpoints):
+                value = values[endpoint]
+                buffer.values[j] = value.encode("utf-8") if isinstance(value, str) else value
+            buffer.write(time)
 
     # -- the data paths, computed once --------------------------------------------------
     def _plan(self, record: list[Endpoint]) -> None:
@@ -251,6 +292,7 @@ class Simulation:
             if inputs[name]:
                 slave.set_values(inputs[name], "setting start values of inputs",
                                  s.start_time)
+            self._apply_inputs(name, s.start_time)
         # initial outputs -> inputs, once in initialisation mode (for FMUs that compute
         # outputs there) and once after it (for those that compute them on exit)
         for phase in ("in", "after"):
@@ -313,9 +355,11 @@ class Simulation:
             if jacobi:
                 for name in order:
                     self._write(name, t)
+                    self._apply_inputs(name, t)
             for (slave, do_step), name in zip(steps, order):
                 if not jacobi:
                     self._write(name, t)
+                    self._apply_inputs(name, t)
                 self._do_step(name, slave, do_step, t, h, recorder)
                 if not jacobi:
                     self._read(name, t_next)
@@ -324,8 +368,8 @@ class Simulation:
                     self._read(name, t_next)
             if recorder is not None and (k + 1) % every == 0:
                 recorder.record(t_next, self._row())
-            if progress is not None:
-                progress(t_next, s.start_time, s.stop_time)
+            if progress is not None and progress(t_next, s.start_time, s.stop_time) is False:
+                raise _Ended(Ending(None, t_next))
             if self.stop_requested:
                 raise Interrupted(f"interrupted at t = {t_next:.6g} s, after {k + 1} of "
                                   f"{s.steps} steps", t_next)

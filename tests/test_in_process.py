@@ -82,7 +82,7 @@ def test_a_component_without_a_python_slave_is_refused(systems, tmp_path):
 
 
 def test_errors_are_the_co_simulations(systems, tmp_path):
-    with pytest.raises(SystemFileError, match="plant.nope"):
+    with pytest.raises(SystemFileError, match=r"plant\.nope"):
         in_process(systems / "paper.ssd", parameters={"plant.nope": 1.0})
     args = [str(systems / "paper.ssd"), "--param", "plant.m_u=-1", "--stop-time", "1"]
     co = auv_fmi("run", *args, "--out", "co", cwd=tmp_path)

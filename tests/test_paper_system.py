@@ -51,7 +51,7 @@ def test_cli_run_report_plot(paper_ssd):
     done = run_cli("run", "systems/paper.ssd", "--stop-time", "80", "--out", "out", cwd=root)
     assert done.returncode == 0, done.stderr
     assert "gauss-seidel, order controller -> reference -> plant" in done.stdout
-    assert "horizontal error over [60, T] s" in done.stdout
+    assert "horizontal error over [60, 80] s" in done.stdout
     metrics = json.loads((root / "out" / "metrics.json").read_text())
     assert metrics["horizontal_max"] < 0.01 and metrics["true_sigma_u"] == 10.0
     plotted = run_cli("plot", "out", cwd=root)
