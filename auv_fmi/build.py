@@ -73,9 +73,22 @@ FMUS = (
 STATE_OPTIONS = ("--handle-state", "--serialize-state")
 
 
-#: FMUs written in C against the FMI 2.0 headers: folder with modelDescription.xml and
-#: sources/, compiled with fmpy.build.build_platform_binary when a compiler is present.
-C_FMUS = {"AUVPlantC": ROOT / "plant_fmu" / "c"}
+#: FMUs written in C against the FMI headers that fmpy ships: folder with
+#: modelDescription.xml and sources/ (FMI 3.0: with sources/buildDescription.xml),
+#: compiled with fmpy.build.build_platform_binary when a compiler is present.
+C_FMUS = {"AUVPlantC": ROOT / "plant_fmu" / "c", "AUVPlantC3": ROOT / "plant_fmu" / "c3"}
+
+#: Headers shared by several C FMUs, copied into sources/ before building (and shipped
+#: there, as the sources of the FMU).
+C_SHARED = (ROOT / "plant_fmu" / "c" / "sources" / "auvplant_model.h",
+            COMMON / "fmi3_unsupported.h")
+
+
+def fmi_version(source: Path) -> str:
+    """The fmiVersion of the C FMU in ``source`` (its modelDescription.xml)."""
+    from lxml import etree
+
+    return etree.parse(str(source / "modelDescription.xml")).getroot().get("fmiVersion")
 
 
 class BuildError(RuntimeError):
@@ -243,6 +256,9 @@ def build_c_fmu(identifier: str, source: Path, out: Path) -> Path:
     with tempfile.TemporaryDirectory(prefix=f"auv_fmi_{identifier}_") as workdir:
         unzipped = Path(workdir) / "fmu"
         shutil.copytree(source, unzipped)
+        for header in C_SHARED:
+            if not (unzipped / "sources" / header.name).exists():
+                shutil.copy(header, unzipped / "sources" / header.name)
         build = Path(workdir) / "build"
         build.mkdir()
         try:

@@ -89,6 +89,8 @@ def _run(args: argparse.Namespace) -> int:
                            parameter_files=args.parameters, order=order,
                            record=args.record.split(",") if args.record else None,
                            output_interval=args.output_interval,
+                           **({"component_steps": dict(args.component_step)}
+                              if args.component_step else {}),
                            results_file=out / "results.csv", keep=False,
                            progress=bar if bar.enabled else None)
     except Interrupted as error:
@@ -233,6 +235,15 @@ def _info(args: argparse.Namespace) -> int:
         for row in cells:
             print("  " + "  ".join(v.ljust(w) for v, w in zip(row, widths)).rstrip())
     return 0
+
+
+def _component_step(text: str) -> tuple[str, float]:
+    name, _, value = text.partition("=")
+    try:
+        return name.strip(), float(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected NAME=H (H in seconds), got {text!r}"
+                                         ) from None
 
 
 def _window(text: str) -> tuple[float, float | None]:
@@ -404,6 +415,9 @@ def parser() -> argparse.ArgumentParser:
     run.add_argument("--record", help="comma-separated component.variable to record "
                                       "(default: every output)")
     run.add_argument("--output-interval", type=float, help="multiple of the step")
+    run.add_argument("--component-step", action="append", type=_component_step, default=[],
+                     metavar="NAME=H", help="a component's own communication step, a whole "
+                                            "multiple of the step (repeatable)")
     run.add_argument("--out", default="results/run", help="output folder")
     window(run)
     run.add_argument("--in-process", action="store_true",

@@ -91,6 +91,9 @@ def simulate(system: str | Path, stop_time: float | None = None, step: float | N
     """:func:`master.simulate` for a system of this project's FMUs, without FMI."""
     with Runner(system, stop_time, step, None, algorithm, parameter_files, record,
                 output_interval, order) as runner:
+        if runner.settings.ratios:
+            raise InProcessError("components with their own step (multi-rate) run only in "
+                                 "the co-simulation")
         bindings = runner.bind(parameters)
         components = {name: Component(name, runner.checked.descriptions[name]
                                       .coSimulation.modelIdentifier)

@@ -2,9 +2,11 @@
 ``results.csv`` as the run goes (so that a crash loses at most the last buffer).
 
 Columns keep their FMI type: in memory a NumPy structured array (as fmpy's
-``simulate_fmu`` returns) with float64 for Real, int32 for Integer and Enumeration, bool
-for Boolean and str objects for String; in the CSV numbers as Python writes them
-(Booleans as 1/0) and Strings quoted, with any quote doubled (RFC 4180).
+``simulate_fmu`` returns) with float64 for Real, int32 for Integer, int64 for Enumeration,
+bool for Boolean, str objects for String, and for FMI 3.0 the NumPy type of the same name
+(float32 ... uint64) and bytes objects for Binary; in the CSV numbers as Python writes them
+(Booleans as 1/0), Strings quoted with any quote doubled (RFC 4180), Binary values as
+quoted hexadecimal.
 """
 
 from __future__ import annotations
@@ -18,8 +20,11 @@ FLUSH_ROWS = 200
 #: Rows allocated at first; the table doubles when it is full, so a long run (or a huge
 #: stop time) never allocates its whole length up front.
 FIRST_ROWS = 1 << 16
-DTYPES = {"Real": np.float64, "Integer": np.int32, "Enumeration": np.int32,
-          "Boolean": np.bool_, "String": object}
+DTYPES = {"Real": np.float64, "Integer": np.int32, "Enumeration": np.int64,
+          "Boolean": np.bool_, "String": object, "Float32": np.float32,
+          "Float64": np.float64, "Int8": np.int8, "UInt8": np.uint8, "Int16": np.int16,
+          "UInt16": np.uint16, "Int32": np.int32, "UInt32": np.uint32, "Int64": np.int64,
+          "UInt64": np.uint64, "Binary": object}
 
 
 class Results(Mapping):
@@ -74,8 +79,12 @@ class Recorder:
         self.table = np.zeros(max(1, min(rows, FIRST_ROWS)), self.dtype) if keep else None
         self.count = 0
         self.last_time: float | None = None  # of the last recorded row
-        #: column indexes (in values) of the String columns, decoded from bytes
+        #: column indexes (in values) of the String columns, decoded from bytes, and of the
+        #: Binary columns, kept as bytes (hexadecimal in the CSV)
         self._strings = [i for i, kind in enumerate(kinds) if kind == "String"]
+        self._binaries = [i for i, kind in enumerate(kinds) if kind == "Binary"]
+        #: Boolean columns, written as 1/0 (an FMI 3.0 Boolean is read as True/False)
+        self._booleans = [i for i, kind in enumerate(kinds) if kind == "Boolean"]
         self._file = None
         self._lines: list[str] = []
         if path is not None:
@@ -84,7 +93,7 @@ class Recorder:
             self._file.write(",".join(_quote(n) for n in ["time", *names]) + "\n")
 
     def record(self, time: float, values: list) -> None:
-        if self._strings:
+        if self._strings or self._binaries:
             values = list(values)
             for i in self._strings:
                 value = values[i]
@@ -97,10 +106,14 @@ class Recorder:
                 self.table = grown
             self.table[self.count] = (time, *values)
         if self._file is not None:
-            if self._strings:
+            if self._strings or self._binaries or self._booleans:
                 cells = [repr(time), *map(repr, values)]
+                for i in self._booleans:
+                    cells[i + 1] = "1" if values[i] else "0"
                 for i in self._strings:
                     cells[i + 1] = _quote(values[i])
+                for i in self._binaries:
+                    cells[i + 1] = _quote(bytes(values[i] or b"").hex())
                 self._lines.append(",".join(cells))
             else:
                 self._lines.append(",".join(map(repr, [time, *values])))

@@ -47,12 +47,13 @@ class Runner:
                  step: float | None = None, start_time: float | None = None,
                  algorithm: str = "gauss-seidel", parameter_files: list[str | Path] = (),
                  record: list[str] | None = None, output_interval: float | None = None,
-                 order: list[str] | None = None):
+                 order: list[str] | None = None,
+                 component_steps: dict[str, float] | None = None):
         self.workdir = Path(tempfile.mkdtemp(prefix="auv_fmi_master_"))
         try:
             self.description = read_system(Path(system), self.workdir / "system")
             self.settings = make_settings(self.description, start_time, stop_time, step,
-                                          algorithm, output_interval)
+                                          algorithm, output_interval, component_steps)
             self.checked = check_system(self.description)
             self.bindings = {name: dict(c.parameters)
                              for name, c in self.description.components.items()}
@@ -142,6 +143,7 @@ class Runner:
             "system": str(self.description.source), "algorithm": s.algorithm,
             "start_time": s.start_time, "stop_time": s.stop_time, "step": s.step,
             "output_interval": s.step * s.output_every, "order": self.order,
+            "component_steps": {name: value for name, _, value in s.ratios},
             "parameters": effective_parameters(self.checked, bindings),
         }
         if simulation.ending is not None:
@@ -169,17 +171,20 @@ def simulate(system: str | Path, stop_time: float | None = None, step: float | N
              parameter_files: list[str | Path] = (), record: list[str] | None = None,
              output_interval: float | None = None, order: list[str] | None = None,
              results_file: str | Path | None = None, keep: bool = True,
-             progress: Progress | None = None, inputs=None) -> Results:
+             progress: Progress | None = None, inputs=None,
+             component_steps: dict[str, float] | None = None) -> Results:
     """Run the SSP system in ``system`` (``.ssd``, ``.ssp``, or one ``.fmu``) once and
     return its results.
 
     ``parameters`` ({"component.variable": value}) override the ``.ssv`` files of
     ``parameter_files``, which override the system's own bindings. ``record`` lists the
     ``component.variable`` to record (default: every output). ``order`` overrides the
-    Gauss-Seidel order. With ``results_file`` the rows are streamed to that CSV as the run
+    Gauss-Seidel order. ``component_steps`` ({component: step}) gives components their own
+    communication step, a whole multiple of ``step`` (docs/master.md, multi-rate).
+    With ``results_file`` the rows are streamed to that CSV as the run
     goes; with ``keep=False`` no rows are kept in memory (``Results.kept`` is False).
     ``Results.info`` tells how the run was made (settings, order, parameter values).
     """
     with Runner(system, stop_time, step, start_time, algorithm, parameter_files, record,
-                output_interval, order) as runner:
+                output_interval, order, component_steps) as runner:
         return runner.run(parameters, results_file, keep, progress, inputs)

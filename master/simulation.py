@@ -22,7 +22,10 @@ from master.validation import CheckedSystem
 
 ALGORITHMS = ("gauss-seidel", "jacobi")
 MAX_STEPS = 1e12  # communication points of one run; t_k stays exact far beyond
-RECORDABLE = ("Real", "Integer", "Enumeration", "Boolean", "String")
+RECORDABLE = ("Real", "Integer", "Enumeration", "Boolean", "String", "Float32", "Float64",
+              "Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64",
+              "Binary")
+FLOATS = ("Real", "Float32", "Float64")
 
 
 @dataclass(frozen=True)
@@ -56,6 +59,8 @@ class Settings:
     steps: int
     algorithm: str
     output_every: int  # record every n-th communication point
+    #: components with their own communication step: (name, base steps per step, step)
+    ratios: tuple[tuple[str, int, float], ...] = ()
 
     def time(self, k: int) -> float:
         """Communication point k, see :func:`communication_time`."""
@@ -74,9 +79,10 @@ def communication_time(k: int, start: float, step: float) -> float:
 
 
 def make_settings(system: SystemDescription, start_time: float | None, stop_time: float | None,
-                  step: float | None, algorithm: str, output_interval: float | None
-                  ) -> Settings:
-    """Resolve and check the run settings (before anything is loaded)."""
+                  step: float | None, algorithm: str, output_interval: float | None,
+                  component_steps: dict[str, float] | None = None) -> Settings:
+    """Resolve and check the run settings (before anything is loaded).
+    ``component_steps`` override the system file's per-component steps."""
     start = system.start_time if start_time is None else float(start_time)
     stop = system.stop_time if stop_time is None else float(stop_time)
     h = system.step if step is None else float(step)
@@ -107,7 +113,22 @@ def make_settings(system: SystemDescription, start_time: float | None, stop_time
                                      f"of the step {h}")
     if algorithm not in ALGORITHMS:
         raise ConfigurationError(f"algorithm {algorithm!r} is not one of {ALGORITHMS}")
-    return Settings(start, stop, h, steps, algorithm, every)
+    ratios = []
+    for name, value in (system.component_steps | (component_steps or {})).items():
+        if name not in system.components:
+            raise ConfigurationError(f"component step {name}={value}: {system.source} has no "
+                                     f"component {name!r}")
+        value = float(value)
+        n = round(value / h) if math.isfinite(value) and value > 0 else 0
+        if n < 1 or abs(n * h - value) > 1e-9 * max(1.0, value):
+            raise ConfigurationError(f"component {name}: step {value} is not a whole multiple "
+                                     f"of the base step {h}")
+        if steps % n:
+            raise ConfigurationError(f"component {name}: its step {value} does not fit the "
+                                     f"horizon [{start}, {stop}] a whole number of times")
+        if n > 1:
+            ratios.append((name, n, value))
+    return Settings(start, stop, h, steps, algorithm, every, tuple(ratios))
 
 
 class StopOnInterrupt:
@@ -139,10 +160,14 @@ class StopOnInterrupt:
 def load_slaves(checked: CheckedSystem, workdir: Path) -> dict[str, Slave]:
     """Unpack every component's FMU under ``workdir`` and load its binary (one Slave per
     component, not yet instantiated)."""
+    from master.fmi3 import Slave3
+
     slaves = {}
     for name, component in checked.system.components.items():
         unzipped = extract(str(component.fmu), unzipdir=str(workdir / name))
-        slaves[name] = Slave(name, checked.descriptions[name], Path(unzipped))
+        description = checked.descriptions[name]
+        kind = Slave3 if description.fmiVersion.startswith("3.") else Slave
+        slaves[name] = kind(name, description, Path(unzipped))
     return slaves
 
 
@@ -180,7 +205,7 @@ class Simulation:
             slave = self.slaves[name]
             refs = [slave.variables[e.variable].valueReference for e in endpoints]
             self._input_buffers.setdefault(name, []).append(
-                (ValueBuffer(slave, kind, refs), endpoints))
+                (slave.buffer(kind, refs), endpoints))
         self._input_values: tuple[float, dict] | None = None
 
     def _apply_inputs(self, name: str, time: float) -> None:
@@ -217,7 +242,7 @@ class Simulation:
         position: dict[tuple[str, str], tuple[ValueBuffer, int]] = {}
         for (component, kind), names in reads.items():
             slave = self.slaves[component]
-            buffer = ValueBuffer(slave, kind, [slave.variables[n].valueReference for n in names])
+            buffer = slave.buffer(kind, [slave.variables[n].valueReference for n in names])
             buffer.names = names
             self.reads[component].append(buffer)
             for i, n in enumerate(names):
@@ -234,9 +259,8 @@ class Simulation:
                 (c.end.variable, source, index, c.factor, c.offset))
         for (component, kind), items in by_target.items():
             slave = self.slaves[component]
-            buffer = ValueBuffer(slave, kind, [slave.variables[i[0]].valueReference
-                                               for i in items])
-            links = [(j, source.values, index, factor, offset, kind == "Real")
+            buffer = slave.buffer(kind, [slave.variables[i[0]].valueReference for i in items])
+            links = [(j, source.values, index, factor, offset, kind in FLOATS)
                      for j, (_, source, index, factor, offset) in enumerate(items)]
             self.writes[component].append((buffer, links))
 
@@ -244,7 +268,7 @@ class Simulation:
     def _read(self, name: str, time: float) -> None:
         for buffer in self.reads[name]:
             values = buffer.read(time)
-            if buffer.kind == "Real" and not math.isfinite(sum(values)):
+            if buffer.kind in FLOATS and not math.isfinite(sum(values)):
                 bad = [n for n, v in zip(buffer.names, values) if not math.isfinite(v)]
                 raise SimulationError(f"component {name}: output {bad[0]} = "
                                       f"{values[buffer.names.index(bad[0])]} at t = "
@@ -284,11 +308,9 @@ class Simulation:
             early = {k: v for k, v in values.items() if k not in inputs[name]}
             if early:
                 slave.set_values(early)
-            slave.call("fmi2SetupExperiment", slave.fmu.setupExperiment, None, s.start_time,
-                       s.stop_time, time=s.start_time)
+            slave.setup_experiment(s.start_time, s.stop_time)
         for name, slave in self.slaves.items():
-            slave.call("fmi2EnterInitializationMode", slave.fmu.enterInitializationMode,
-                       time=s.start_time)
+            slave.enter_initialization(s.start_time)
             if inputs[name]:
                 slave.set_values(inputs[name], "setting start values of inputs",
                                  s.start_time)
@@ -302,8 +324,7 @@ class Simulation:
                 self._write(name, s.start_time)
             if phase == "in":
                 for slave in self.slaves.values():
-                    slave.call("fmi2ExitInitializationMode",
-                               slave.fmu.exitInitializationMode, time=s.start_time)
+                    slave.exit_initialization(s.start_time)
         for name in self.slaves:  # recorded inputs: the values just propagated
             self._read(name, s.start_time)
         recorder.record(s.start_time, self._row())
@@ -319,34 +340,84 @@ class Simulation:
         except _Ended as ended:
             self.ending = ended.ending
 
-    def _do_step(self, name: str, slave: Slave, do_step, t: float, h: float,
+    def _do_step(self, name: str, slave: Slave, t: float, h: float,
                  recorder: Recorder | None) -> None:
-        """fmi2DoStep of one component. A discarded step whose FMU asks to terminate ends
-        the run: its outputs are read at the time it reached, and a last row is
-        recorded there (the other components as they are), as fmpy does."""
-        try:
-            slave.call("fmi2DoStep", do_step, slave.fmu.component, t, h, 1, time=t)
-        except SimulationError as error:
-            reached = slave.ended_itself() if error.status == 2 else None
-            if reached is None:
-                raise
-            if not t <= reached <= t + h:  # no or an impossible time: what is known
-                reached = t
-            self._read(name, reached)
-            last = recorder.last_time if recorder is not None else None
-            if recorder is not None and (last is None or reached > last):
-                recorder.record(reached, self._row())
-            raise _Ended(Ending(name, reached)) from None
+        """The step of one component. An FMU that ends the simulation (FMI 2.0: a
+        discarded step with fmi2Terminated; FMI 3.0: terminateSimulation) ends the run:
+        its outputs are read at the time it reached, and a last row is recorded there
+        (the other components as they are), as fmpy does."""
+        reached = slave.step(t, h)
+        if reached is None:
+            return
+        self._read(name, reached)
+        last = recorder.last_time if recorder is not None else None
+        if recorder is not None and (last is None or reached > last):
+            recorder.record(reached, self._row())
+        raise _Ended(Ending(name, reached))
+
+    def _multi_rate(self, recorder: Recorder | None, first: int, last: int,
+                    progress) -> None:
+        """:meth:`advance` when components have their own steps (Settings.ratios). A
+        component with a step of n base steps steps at t_k for k a multiple of n, over
+        [t_k, t_{k+n}]; its inputs are written just before (from the outputs visible
+        then) and its outputs stay as they were in between. Gauss-Seidel reads a
+        component's outputs right after its step (a later component in the order sees
+        them at once); Jacobi reads them when the run reaches the end of its step, so
+        that no component sees a value of a time still to come. A component whose FMU
+        cannot handle variable communication steps gets exactly its step every time."""
+        s = self.settings
+        ratio = {name: (n, value) for name, n, value in s.ratios}
+        plan = []
+        for name in self.order:
+            slave = self.slaves[name]
+            n, value = ratio.get(name, (1, s.step))
+            fixed = not slave.description.coSimulation.canHandleVariableCommunicationStepSize
+            plan.append((name, slave, n, value if fixed else None))
+        jacobi = s.algorithm == "jacobi"
+        for k in range(first, last):
+            t, t_next = s.time(k), s.time(k + 1)
+            due = [(name, slave, n, fixed) for name, slave, n, fixed in plan if k % n == 0]
+            if jacobi:
+                for name, _, _, _ in due:
+                    self._write(name, t)
+                    self._apply_inputs(name, t)
+            for name, slave, n, fixed in due:
+                if not jacobi:
+                    self._write(name, t)
+                    self._apply_inputs(name, t)
+                self._do_step(name, slave, t, fixed if fixed else s.time(k + n) - t, recorder)
+                if not jacobi:
+                    self._read(name, s.time(k + n))
+            if jacobi:
+                for name, _, n, _ in plan:
+                    if (k + 1) % n == 0:
+                        self._read(name, t_next)
+            self._step_done(k, t_next, recorder, progress)
+
+    def _step_done(self, k: int, t_next: float, recorder: Recorder | None, progress) -> None:
+        """After macro step k: record the row, report progress (False ends the run),
+        honour a SIGINT."""
+        s = self.settings
+        if recorder is not None and (k + 1) % s.output_every == 0:
+            recorder.record(t_next, self._row())
+        if progress is not None and progress(t_next, s.start_time, s.stop_time) is False:
+            raise _Ended(Ending(None, t_next))
+        if self.stop_requested:
+            raise Interrupted(f"interrupted at t = {t_next:.6g} s, after {k + 1} of "
+                              f"{s.steps} steps", t_next)
 
     def advance(self, recorder: Recorder | None, first: int, last: int,
                 progress: Callable[[float, float, float], None] | None = None) -> None:
         """Macro steps ``first`` .. ``last - 1`` (from t_first to t_last); ``progress`` is
         called after each with (time, start time, stop time)."""
         s = self.settings
+        fixed = [n for n, slave in self.slaves.items()
+                 if not slave.description.coSimulation.canHandleVariableCommunicationStepSize]
+        if s.ratios or fixed:
+            return self._multi_rate(recorder, first, last, progress)
         order = self.order
-        steps = [(self.slaves[n], self.slaves[n].fmu.fmi2DoStep) for n in order]
+        steps = [self.slaves[n] for n in order]
         jacobi = s.algorithm == "jacobi"
-        every = s.output_every
         for k in range(first, last):
             # the step passed is t_{k+1} - t_k, exact in floating point, so that t + h is
             # exactly the next communication point (libcosim does the same)
@@ -356,34 +427,27 @@ class Simulation:
                 for name in order:
                     self._write(name, t)
                     self._apply_inputs(name, t)
-            for (slave, do_step), name in zip(steps, order):
+            for slave, name in zip(steps, order):
                 if not jacobi:
                     self._write(name, t)
                     self._apply_inputs(name, t)
-                self._do_step(name, slave, do_step, t, h, recorder)
+                self._do_step(name, slave, t, h, recorder)
                 if not jacobi:
                     self._read(name, t_next)
             if jacobi:
                 for name in order:
                     self._read(name, t_next)
-            if recorder is not None and (k + 1) % every == 0:
-                recorder.record(t_next, self._row())
-            if progress is not None and progress(t_next, s.start_time, s.stop_time) is False:
-                raise _Ended(Ending(None, t_next))
-            if self.stop_requested:
-                raise Interrupted(f"interrupted at t = {t_next:.6g} s, after {k + 1} of "
-                                  f"{s.steps} steps", t_next)
+            self._step_done(k, t_next, recorder, progress)
 
     def save_states(self) -> dict:
         """fmi2GetFMUstate of every instance (the master's own state is the outputs it
         read, which :meth:`restore_states` reads again)."""
-        return {name: slave.call("fmi2GetFMUstate", slave.fmu.getFMUstate)
-                for name, slave in self.slaves.items()}
+        return {name: slave.get_state() for name, slave in self.slaves.items()}
 
     def restore_states(self, states: dict, time: float) -> None:
         """fmi2SetFMUstate of every instance, then re-read their outputs."""
         for name, slave in self.slaves.items():
-            slave.call("fmi2SetFMUstate", slave.fmu.setFMUstate, states[name], time=time)
+            slave.set_state(states[name], time)
         for name in self.slaves:
             self._read(name, time)
 
@@ -407,13 +471,16 @@ def default_record(checked: CheckedSystem) -> list[Endpoint]:
 def start_value(variable) -> object:
     """The start value in a model description as a Python value of its type."""
     raw = variable.start
-    if raw is None or variable.type == "String":
+    if raw is None or variable.type in ("String", "Binary"):  # Binary: as hexadecimal
         return raw
-    if variable.type == "Real":
+    if variable.type in FLOATS:
         return float(raw)
     if variable.type == "Boolean":
         return raw in ("true", "1")
-    return int(raw)
+    try:
+        return int(raw)
+    except ValueError:  # an Enumeration start given by item name
+        return raw
 
 
 def effective_parameters(checked: CheckedSystem, bindings: dict[str, dict[str, object]]

@@ -43,16 +43,23 @@ def _gist(message: str) -> str:
 
 
 class Slave:
-    """An FMU instance with its log, its liveness and typed get/set by name."""
+    """An FMI 2.0 instance with its log, its liveness and typed get/set by name. The
+    FMI 3.0 one (master.fmi3.Slave3) has the same interface."""
+
+    version = "2.0"
+    access = ACCESS  # the fmi2Get/fmi2Set suffix of each type
+
+    def _create(self, unzipped: Path) -> FMU2Slave:
+        return FMU2Slave(guid=self.description.guid, unzipDirectory=str(unzipped),
+                         modelIdentifier=self.description.coSimulation.modelIdentifier,
+                         instanceName=self.name)
 
     def __init__(self, name: str, description: ModelDescription, unzipped: Path):
         self.name = name
         self.description = description
         self.variables = {v.name: v for v in description.modelVariables}
         self.log = FmuLog(name)
-        self.fmu = FMU2Slave(guid=description.guid, unzipDirectory=str(unzipped),
-                             modelIdentifier=description.coSimulation.modelIdentifier,
-                             instanceName=name)
+        self.fmu = self._create(unzipped)
         self.instantiated = False
         self.alive = True  # False after fmi2Fatal: never call the instance again
         self.failed = False  # after fmi2Error or fmi2Fatal: only reset/free remain
@@ -85,6 +92,38 @@ class Slave:
                                   self.name) from None
         self.instantiated = True
 
+    # -- the calls of a run, the same for FMI 2.0 and FMI 3.0 ---------------------------
+    def setup_experiment(self, start: float, stop: float) -> None:
+        self.call("fmi2SetupExperiment", self.fmu.setupExperiment, None, start, stop,
+                  time=start)
+
+    def enter_initialization(self, time: float) -> None:
+        self.call("fmi2EnterInitializationMode", self.fmu.enterInitializationMode, time=time)
+
+    def exit_initialization(self, time: float) -> None:
+        self.call("fmi2ExitInitializationMode", self.fmu.exitInitializationMode, time=time)
+
+    def step(self, t: float, h: float) -> float | None:
+        """fmi2DoStep; the time reached if the FMU ended the simulation, else None."""
+        try:
+            self.call("fmi2DoStep", self.fmu.fmi2DoStep, self.fmu.component, t, h, 1, time=t)
+        except SimulationError as error:
+            reached = self.ended_itself() if error.status == 2 else None
+            if reached is None:
+                raise
+            return reached if t <= reached <= t + h else t  # no or an impossible time
+        return None
+
+    def get_state(self):
+        return self.call("fmi2GetFMUstate", self.fmu.getFMUstate)
+
+    def set_state(self, state, time: float) -> None:
+        self.call("fmi2SetFMUstate", self.fmu.setFMUstate, state, time=time)
+
+    def buffer(self, kind: str, refs: list[int]) -> ValueBuffer:
+        """A value buffer of this instance for variables of one type."""
+        return ValueBuffer(self, kind, refs)
+
     def reset(self) -> None:
         """fmi2Reset: back to the state right after fmi2Instantiate, for another run with
         the same instance (FMI 2.0 allows it after fmi2Terminate and after fmi2Error)."""
@@ -105,13 +144,12 @@ class Slave:
         groups: dict[str, tuple[list[int], list]] = {}
         for name, value in values.items():
             variable = self.variables[name]
-            refs, vals = groups.setdefault(ACCESS[variable.type], ([], []))
+            refs, vals = groups.setdefault(self.access[variable.type], ([], []))
             refs.append(variable.valueReference)
             vals.append(value)
-        setters = {"Real": self.fmu.setReal, "Integer": self.fmu.setInteger,
-                   "Boolean": self.fmu.setBoolean, "String": self.fmu.setString}
-        for kind, (refs, vals) in groups.items():
-            self.call(f"{what} ({kind})", setters[kind], refs, vals, time=time)
+        for kind, (refs, vals) in groups.items():  # fmpy's setReal, setFloat64, ...
+            self.call(f"{what} ({kind})", getattr(self.fmu, f"set{kind}"), refs, vals,
+                      time=time)
 
     def ended_itself(self) -> float | None:
         """After fmi2DoStep returned fmi2Discard: the time the FMU reached if it asks to

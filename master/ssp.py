@@ -120,7 +120,8 @@ class EnumerationItem(Text):
 def _value(parameter: etree._Element, where: str):
     name = parameter.get("name")
     for kind, convert in (("Real", float), ("Integer", int), ("Boolean", _boolean),
-                          ("String", str), ("Enumeration", EnumerationItem)):
+                          ("String", str), ("Enumeration", EnumerationItem),
+                          ("Binary", bytes.fromhex)):
         element = parameter.find(f"ssv:{kind}", NS)
         if element is not None:
             raw = element.get("value")
@@ -129,8 +130,8 @@ def _value(parameter: etree._Element, where: str):
             except (TypeError, ValueError):
                 raise SystemFileError(f"{where}: parameter {name}: {raw!r} is not a valid "
                                       f"{kind}") from None
-    raise SystemFileError(f"{where}: parameter {name}: only Real, Integer, Boolean, String "
-                          "and Enumeration values are supported")
+    raise SystemFileError(f"{where}: parameter {name}: only Real, Integer, Boolean, String, "
+                          "Enumeration and Binary values are supported")
 
 
 def _boolean(raw: str) -> bool:
@@ -192,19 +193,36 @@ def _connectors(element: etree._Element) -> list[Connector]:
     return connectors
 
 
-def _master_settings(system: etree._Element, where: str) -> tuple[float | None, list | None]:
+def _master_settings(system: etree._Element, where: str
+                     ) -> tuple[float | None, list | None, dict[str, float]]:
+    """The master's annotation: stepSize, order, and the step of each component that has
+    its own (``<Component name="NAME" stepSize="H"/>`` children)."""
     for annotation in system.findall("ssd:Annotations/ssc:Annotation", NS):
         if annotation.get("type") != ANNOTATION_TYPE or len(annotation) == 0:
             continue
         settings = annotation[0]
         step, order = settings.get("stepSize"), settings.get("order")
-        try:
-            step = float(step) if step is not None else None
-        except ValueError:
-            raise SystemFileError(f"{where}: annotation {ANNOTATION_TYPE}: stepSize "
-                                  f"{step!r} is not a number") from None
-        return step, order.replace(",", " ").split() if order else None
-    return None, None
+        label = f"{where}: annotation {ANNOTATION_TYPE}"
+        steps = {}
+        for child in settings:
+            if not isinstance(child.tag, str) or etree.QName(child).localname != "Component":
+                continue
+            name, value = child.get("name"), child.get("stepSize")
+            if not name or value is None:
+                raise SystemFileError(f"{label}: a Component element needs name and stepSize")
+            if name in steps:
+                raise SystemFileError(f"{label}: component {name!r} has two step sizes")
+            steps[name] = _float(value, f"{label}: component {name}: stepSize")
+        step = _float(step, f"{label}: stepSize") if step is not None else None
+        return step, order.replace(",", " ").split() if order else None, steps
+    return None, None, {}
+
+
+def _float(text: str, what: str) -> float:
+    try:
+        return float(text)
+    except ValueError:
+        raise SystemFileError(f"{what} {text!r} is not a number") from None
 
 
 def read_fmu(path: Path) -> SystemDescription:
@@ -278,9 +296,10 @@ def read_system(path: Path, workdir: Path) -> SystemDescription:
         factor = float(transformation.get("factor", 1.0)) if transformation is not None else 1.0
         offset = float(transformation.get("offset", 0.0)) if transformation is not None else 0.0
         connections.append(Connection(start, end, factor, offset))
-    step, order = _master_settings(system, where)
+    step, order, component_steps = _master_settings(system, where)
     description = SystemDescription(system.get("name", path.stem), path, components,
-                                    connections, step=step, order=order)
+                                    connections, step=step, order=order,
+                                    component_steps=component_steps)
     experiment = root.find("ssd:DefaultExperiment", NS)
     if experiment is not None:
         description.start_time = float(experiment.get("startTime", 0.0))

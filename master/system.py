@@ -65,3 +65,5 @@ class SystemDescription:
     stop_time: float | None = None
     step: float | None = None
     order: list[str] | None = None  # Gauss-Seidel order given in the file, if any
+    #: components with a communication step of their own (a multiple of ``step``)
+    component_steps: dict[str, float] = field(default_factory=dict)

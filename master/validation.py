@@ -13,8 +13,26 @@ from fmpy.model_description import ModelDescription, ScalarVariable
 from master.errors import SystemFileError
 from master.system import Component, Endpoint, SystemDescription
 
-#: fmi2Integer is a 32-bit int.
-INTEGER_RANGE = (-(2**31), 2**31 - 1)
+#: The range of every integer type (an Enumeration is checked against its items).
+INTEGER_RANGES = {"Integer": (-(2**31), 2**31 - 1), "Int8": (-(2**7), 2**7 - 1),
+                  "UInt8": (0, 2**8 - 1), "Int16": (-(2**15), 2**15 - 1),
+                  "UInt16": (0, 2**16 - 1), "Int32": (-(2**31), 2**31 - 1),
+                  "UInt32": (0, 2**32 - 1), "Int64": (-(2**63), 2**63 - 1),
+                  "UInt64": (0, 2**64 - 1)}
+FLOATS = ("Real", "Float32", "Float64")
+#: The type of each FMI 2.0 and FMI 3.0 variable that a connection may join with it: the
+#: same name, or the FMI 3.0 type an FMI 2.0 one stands for.
+CONNECTABLE = {"Real": "Float64", "Integer": "Int32"}
+#: SSP connector types and the FMI types each one describes.
+SSP_TYPES = {"Real": {"Real", "Float32", "Float64"},
+             "Integer": {"Integer", *(k for k in INTEGER_RANGES if k != "Integer")},
+             "Boolean": {"Boolean"}, "String": {"String"}, "Enumeration": {"Enumeration"},
+             "Binary": {"Binary"}}
+
+
+def connectable(a: str, b: str) -> bool:
+    """Whether variables of FMI types ``a`` and ``b`` can be connected."""
+    return CONNECTABLE.get(a, a) == CONNECTABLE.get(b, b)
 
 
 class Text(str):
@@ -49,13 +67,24 @@ def load_description(component: str, fmu: Path) -> ModelDescription:
         description = read_model_description(str(fmu), validate=True)
     except Exception as error:
         raise SystemFileError(f"{where}: invalid modelDescription.xml: {error}") from None
-    if description.fmiVersion != "2.0":
+    if description.fmiVersion not in ("2.0", "3.0"):
         raise SystemFileError(f"{where} is FMI {description.fmiVersion}; the master runs "
-                              "FMI 2.0 co-simulation FMUs")
+                              "FMI 2.0 and FMI 3.0 co-simulation FMUs")
     if description.coSimulation is None:
-        raise SystemFileError(f"{where} is a Model Exchange FMU; the master runs "
-                              "co-simulation FMUs only")
+        raise SystemFileError(f"{where} has no co-simulation interface (Model Exchange or "
+                              "Scheduled Execution only); the master runs co-simulation FMUs")
+    clocks = [v.name for v in description.modelVariables if v.type == "Clock"]
+    if clocks:
+        raise SystemFileError(f"{where} has clocks ({', '.join(clocks[:3])}); the master does "
+                              "not support FMI 3.0 clocks (they need event mode)")
     return description
+
+
+def check_scalar(where: str, variable: ScalarVariable) -> None:
+    """Refuse an FMI 3.0 array variable, which the master does not support."""
+    if getattr(variable, "dimensions", None):
+        raise SystemFileError(f"{where}: {variable.name} is an array variable; the master "
+                              "supports scalar variables only")
 
 
 def start_value_phase(where: str, variable: ScalarVariable) -> str:
@@ -69,6 +98,9 @@ def start_value_phase(where: str, variable: ScalarVariable) -> str:
         reason = "it is constant: its value is fixed by the FMU"
     elif causality == "independent":
         reason = "it is the independent variable (time)"
+    elif causality == "structuralParameter":
+        reason = ("it is a structural parameter, which needs FMI 3.0 configuration mode "
+                  "(not supported by the master)")
     elif causality == "input":
         return "initialization"
     elif variable.initial in ("exact", "approx"):
@@ -106,27 +138,32 @@ def _convert(where: str, variable: ScalarVariable, value: object) -> object:
     """``value`` as the Python value of the variable's type, or SystemFileError."""
     kind = variable.type
     text = value if isinstance(value, Text) else None
-    if kind == "Real":
+    if kind in FLOATS:
         if text is not None and _number(text.strip()) is not None:
             value = float(text.strip())
         if isinstance(value, int | float) and not isinstance(value, bool):
             if math.isnan(value):
                 raise SystemFileError(f"{where}: value {value} is not a number")
             return float(value)
-    elif kind in ("Integer", "Enumeration"):
+    elif kind in INTEGER_RANGES or kind == "Enumeration":
         if kind == "Enumeration" and isinstance(value, str):
             items = _enumeration_items(variable)
             if value.strip() in items:
                 return items[value.strip()]
         if isinstance(value, str) and (text is not None or kind == "Enumeration"):
-            number = _number(value.strip())
-            value = number if number is not None else value
+            stripped = value.strip()
+            if stripped.lstrip("+-").isdigit():
+                value = int(stripped)  # exact, also beyond 2**53 (Int64, UInt64)
+            else:
+                number = _number(stripped)
+                value = number if number is not None else value
         if isinstance(value, float) and value.is_integer():
             value = int(value)
         if isinstance(value, int) and not isinstance(value, bool):
-            if not INTEGER_RANGE[0] <= value <= INTEGER_RANGE[1]:
-                raise SystemFileError(f"{where}: value {value} is outside the 32-bit range "
-                                      f"of an FMI 2.0 {kind}")
+            bits = INTEGER_RANGES.get(kind, INTEGER_RANGES["Int64"])  # Enumeration: its items
+            if not bits[0] <= value <= bits[1]:
+                raise SystemFileError(f"{where}: value {value} is outside the range "
+                                      f"[{bits[0]}, {bits[1]}] of an {kind}")
             return value
     elif kind == "Boolean":
         if text is not None and text.strip().lower() in ("true", "false", "1", "0"):
@@ -143,12 +180,21 @@ def _convert(where: str, variable: ScalarVariable, value: object) -> object:
             raise SystemFileError(f"{where}: value {text!r} cannot be encoded as UTF-8"
                                   ) from None
         return text
+    elif kind == "Binary":
+        if isinstance(value, bytes | bytearray):
+            return bytes(value)
+        if isinstance(value, str):
+            try:
+                return bytes.fromhex(value.strip())
+            except ValueError:
+                raise SystemFileError(f"{where}: value {str(value)!r} is not hexadecimal "
+                                      "bytes (a Binary value, e.g. 0a1b)") from None
     else:
-        raise SystemFileError(f"{where}: the variable's type {kind} is not an FMI 2.0 type")
+        raise SystemFileError(f"{where}: the variable's type {kind} is not supported")
     if text is not None:
-        expected = {"Real": "a number", "Integer": "an integer",
-                    "Enumeration": "an item name or number", "Boolean": "true, false, 1 or 0"}
-        raise SystemFileError(f"{where}: value {str(text)!r} is not {expected[kind]} (the "
+        expected = {"Enumeration": "an item name or number", "Boolean": "true, false, 1 or 0"}
+        wanted = "a number" if kind in FLOATS else expected.get(kind, "an integer")
+        raise SystemFileError(f"{where}: value {str(text)!r} is not {wanted} (the "
                               f"variable is {kind})")
     shown = f"{value!r}" if isinstance(value, str) else f"{value!r} ({type(value).__name__})"
     raise SystemFileError(f"{where}: value {shown} does not fit the variable's type {kind}")
@@ -165,7 +211,7 @@ def check_value(where: str, variable: ScalarVariable, value: object) -> object:
             listed = ", ".join(f"{name}={number}" for name, number in items.items())
             raise SystemFileError(f"{where}: value {value} is not an item of "
                                   f"{variable.declaredType.name} ({listed})")
-    elif kind in ("Real", "Integer"):
+    elif kind in FLOATS or kind in INTEGER_RANGES:
         low, high = _bounds(variable)
         if low is not None and value < low:
             raise SystemFileError(f"{where}: value {value!r} is below the variable's minimum "
@@ -200,12 +246,15 @@ def check_system(system: SystemDescription) -> CheckedSystem:
                 raise SystemFileError(f"{where}: connection {connection}: {endpoint} is "
                                       f"{variable.causality}, not {causality}")
             ends.append(variable)
-        if ends[0].type != ends[1].type:
+        for endpoint, variable in zip((connection.start, connection.end), ends):
+            check_scalar(f"{where}: connection {connection}: {endpoint.component}", variable)
+        if not connectable(ends[0].type, ends[1].type):
             raise SystemFileError(f"{where}: connection {connection}: types differ "
                                   f"({ends[0].type} -> {ends[1].type})")
-        if (connection.factor, connection.offset) != (1.0, 0.0) and ends[0].type != "Real":
+        if (connection.factor, connection.offset) != (1.0, 0.0) and (
+                ends[0].type not in FLOATS or ends[1].type not in FLOATS):
             raise SystemFileError(f"{where}: connection {connection}: a linear transformation "
-                                  "needs Real variables")
+                                  "needs Real (Float) variables")
         if connection.end in driven:
             raise SystemFileError(f"{where}: input {connection.end} is connected twice "
                                   f"(from {driven[connection.end]} and {connection.start})")
@@ -232,7 +281,8 @@ def check_connectors(where: str, component: Component,
         variable = variables.get(connector.name)
         if variable is None:
             raise SystemFileError(f"{label}: the FMU has no variable of that name")
-        if connector.type is not None and connector.type != variable.type:
+        if connector.type is not None and variable.type not in SSP_TYPES.get(connector.type,
+                                                                                {connector.type}):
             raise SystemFileError(f"{label} is declared {connector.type} in the system file, "
                                   f"but the FMU's variable is {variable.type}")
         causality = CONNECTOR_KINDS.get(connector.kind)
@@ -251,5 +301,6 @@ def check_parameter(checked: CheckedSystem, endpoint: Endpoint, value: object,
         raise SystemFileError(f"{where}: parameter {endpoint}: component {endpoint.component} "
                               f"has no variable {endpoint.variable!r}")
     label = f"{where}: {endpoint}"
+    check_scalar(label, variable)
     start_value_phase(label, variable)
     return check_value(label, variable, value)

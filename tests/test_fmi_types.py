@@ -183,7 +183,8 @@ def test_what_cannot_be_set_is_refused_with_the_reason(lab, name, reason):
     ("a.r_param=-10.5", "a.r_param: value -10.5 is below the variable's minimum -10"),
     ("a.i_param=-1", "a.i_param: value -1 is below the variable's minimum 0"),
     ("a.i_param=2.5", "a.i_param: value '2.5' is not an integer (the variable is Integer)"),
-    ("a.i_param=3000000000", "a.i_param: value 3000000000 is outside the 32-bit range"),
+    ("a.i_param=3000000000", "a.i_param: value 3000000000 is outside the range "
+                             "[-2147483648, 2147483647] of an Integer"),
     ("a.e_param=7", "a.e_param: value 7 is not an item of Mode (Off=1, Slow=2, Fast=3)"),
     ("a.e_param=Medium", "a.e_param: value 'Medium' is not an item name or number"),
     ("a.b_param=yes", "a.b_param: value 'yes' is not true, false, 1 or 0"),

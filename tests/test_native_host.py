@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 from fmpy import extract
 
-from auv_fmi.build import C_FMUS, FMUS, PYTHON_HOST_CONFIG, have_c_toolchain
+from auv_fmi.build import C_FMUS, FMUS, PYTHON_HOST_CONFIG, fmi_version, have_c_toolchain
 from auv_fmi.native_host import compile_host, minimal_environment
 from auv_fmi.native_host import fmu_args as host_args
 from tests.fmu_tools import auv_fmi
@@ -28,7 +28,10 @@ if shutil.which("cc") is None and shutil.which("gcc") is None:
     pytest.skip("no C compiler: the FMUs have no status bridge", allow_module_level=True)
 
 SUPPRESSIONS = Path(__file__).parent / "data" / "valgrind.supp"
-NAMES = [spec.identifier for spec in FMUS] + (list(C_FMUS) if have_c_toolchain() else [])
+#: every FMI 2.0 FMU that auv-fmi build makes (the host is an FMI 2.0 host)
+NAMES = [spec.identifier for spec in FMUS] + ([name for name, source in C_FMUS.items()
+                                               if fmi_version(source) == "2.0"]
+                                              if have_c_toolchain() else [])
 PYTHON_FMUS = [spec.identifier for spec in FMUS]
 VALGRIND = shutil.which("valgrind")
 CRASHES = (134, 139, -6, -11)

@@ -59,7 +59,8 @@ def test_02_broken_fmu(lab, kind):
         xml = xml[:start] + '<ModelExchange modelIdentifier="FirstOrder"' + xml[end:]
         with zipfile.ZipFile(broken, "w") as zf:
             zf.writestr("modelDescription.xml", xml)
-        words = "is a Model Exchange FMU; the master runs co-simulation FMUs only"
+        words = ("has no co-simulation interface (Model Exchange or Scheduled Execution "
+                 "only); the master runs co-simulation FMUs")
     ssd = system(lab, "broken", {"a": broken.name})
     done = run(str(ssd), "--out", "out02", cwd=lab)
     assert done.returncode == 1

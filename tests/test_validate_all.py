@@ -13,9 +13,11 @@ from pathlib import Path
 
 import pytest
 
-from auv_fmi.build import C_FMUS, FMUS, have_c_toolchain
+from auv_fmi.build import C_FMUS, FMUS, fmi_version, have_c_toolchain
 
 NAMES = [spec.identifier for spec in FMUS] + (list(C_FMUS) if have_c_toolchain() else [])
+VERSIONS = {spec.identifier: "2.0" for spec in FMUS} | {
+    name: fmi_version(source) for name, source in C_FMUS.items()}
 SCRIPTS = Path(sys.executable).parent  # the console scripts of this environment
 
 
@@ -36,9 +38,10 @@ def test_fmpy_validate_reports_no_problems(fmu_dir, identifier):
 def test_fmi_semantic_checker_reports_no_problems(fmu_dir, identifier):
     done = fmutool_check(fmu_dir / f"{identifier}.fmu")
     output = done.stdout + done.stderr
+    version = VERSIONS[identifier]
     assert done.returncode == 0, output
-    assert "compliant with FMI-2.0" in output  # the XSD schema
-    assert "No semantic error against the FMI-2 standard" in output
+    assert f"compliant with FMI-{version}" in output  # the XSD schema
+    assert f"No semantic error against the FMI-{version[0]} standard" in output
     assert "ERROR" not in output
 
 
