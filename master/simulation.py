@@ -4,6 +4,7 @@ Knows nothing about the models it runs. :mod:`master.runner` loads and reuses th
 
 from __future__ import annotations
 
+import logging
 import math
 import signal
 import threading
@@ -18,14 +19,13 @@ from master.inputs import InputSeries
 from master.recorder import Recorder
 from master.slaves import Slave, ValueBuffer
 from master.system import Endpoint, SystemDescription
-from master.validation import CheckedSystem
+from master.validation import FLOATS, CheckedSystem, check_scalar
 
 ALGORITHMS = ("gauss-seidel", "jacobi")
 MAX_STEPS = 1e12  # communication points of one run; t_k stays exact far beyond
 RECORDABLE = ("Real", "Integer", "Enumeration", "Boolean", "String", "Float32", "Float64",
               "Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64",
               "Binary")
-FLOATS = ("Real", "Float32", "Float64")
 
 
 @dataclass(frozen=True)
@@ -206,7 +206,7 @@ class Simulation:
             refs = [slave.variables[e.variable].valueReference for e in endpoints]
             self._input_buffers.setdefault(name, []).append(
                 (slave.buffer(kind, refs), endpoints))
-        self._input_values: tuple[float, dict] | None = None
+        self._input_values = None
 
     def _apply_inputs(self, name: str, time: float) -> None:
         """Set the component's inputs from the time series at ``time``."""
@@ -463,9 +463,20 @@ class Simulation:
 
 
 def default_record(checked: CheckedSystem) -> list[Endpoint]:
-    """Every output of every component, in file and model-description order."""
-    return [Endpoint(name, v.name) for name, variables in checked.variables.items()
-            for v in variables.values() if v.causality == "output" and v.type in RECORDABLE]
+    """Every scalar output of every component, in file and model-description order (an
+    FMI 3.0 array output is left out, with a warning)."""
+    record = []
+    for name, variables in checked.variables.items():
+        for v in variables.values():
+            if v.causality != "output" or v.type not in RECORDABLE:
+                continue
+            if getattr(v, "dimensions", None):
+                logging.getLogger(__name__).warning(
+                    "component %s: array output %s is not recorded (the master supports "
+                    "scalar variables only)", name, v.name)
+                continue
+            record.append(Endpoint(name, v.name))
+    return record
 
 
 def start_value(variable) -> object:
@@ -510,5 +521,6 @@ def parse_record(checked: CheckedSystem, names: list[str]) -> list[Endpoint]:
                                      f"in {checked.system.source}")
         if found.type not in RECORDABLE:
             raise ConfigurationError(f"cannot record {text!r}: type {found.type}")
+        check_scalar(f"cannot record {text!r}", found)
         endpoints.append(Endpoint(component, variable))
     return endpoints

@@ -16,7 +16,7 @@ import pytest
 from auv_fmi.build import ROOT, build_c_fmu, have_c_toolchain
 from auv_fmi.metrics import tracking_metrics
 from master import simulate
-from master.errors import SystemFileError
+from master.errors import MasterError, SystemFileError
 from master.results import read_csv
 from master.simulation import Simulation, default_record, load_slaves, make_settings
 from master.ssp import read_system
@@ -177,6 +177,20 @@ def _variant(lab: Path, name: str, replace: tuple[str, str]) -> str:
                 data = data.replace(replace[0].encode(), replace[1].encode(), 1)
             out.writestr(info, data)
     return target.name
+
+
+def test_an_array_output_is_left_out_of_the_record_and_refused_when_named(lab, caplog):
+    fmu = _variant(lab, "Array3", ('name="float64_out" valueReference="13" causality="output" '
+                                   'initial="calculated" description="float64_param + '
+                                   'float64_in"/>', 'name="float64_out" valueReference="13" '
+                                   'causality="output" initial="calculated"><Dimension '
+                                   'start="2"/></Float64>'))
+    ssd = write_system(lab, "array3", component("a", fmu))
+    results = simulate(ssd)
+    assert "a.float64_out" not in results.names and "a.int8_out" in results.names
+    assert "array output float64_out is not recorded" in caplog.text
+    with pytest.raises(MasterError, match="float64_out is an array variable"):
+        simulate(ssd, record=["a.float64_out"])
 
 
 @pytest.mark.parametrize(("replace", "binding", "words"), [
