@@ -45,8 +45,9 @@ def simulate(filename: str | Path, start_time: float | None = None,
     a master set before initialisation, checked against type and min/max), ``output``
     (names to record; default: every output), ``input`` (a structured array with
     ``time`` and one field per input, a Real interpolated linearly, other types held,
-    as fmpy does), ``step_finished(time, recorder)`` (called after every step; False ends
-    the run there). Beyond fmpy: ``algorithm`` ("gauss-seidel" or "jacobi"),
+    as fmpy does), ``step_finished(time, runner)`` (called after every step with the
+    :class:`master.Runner`, where fmpy passes its recorder; False ends the run there).
+    Beyond fmpy: ``algorithm`` ("gauss-seidel" or "jacobi"),
     ``parameter_files`` (``.ssv``), ``results_file`` (a CSV streamed as the run goes).
     Errors are :class:`master.errors.MasterError` with a message naming what is wrong.
     """
