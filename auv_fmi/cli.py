@@ -52,14 +52,18 @@ def _write_info(path: Path, info: dict) -> None:
     path.write_text(json.dumps(info, indent=2, default=str) + "\n")
 
 
+def _rows(csv: Path) -> int:
+    """Rows in a results file below its header (0 if there is no file)."""
+    if not csv.is_file():
+        return 0
+    with csv.open() as f:
+        return max(0, sum(1 for _ in f) - 1)
+
+
 def _remove_if_empty(out: Path, existed: bool) -> None:
     """After a run that recorded nothing: no header-only results.csv, and no empty folder
     that the run created."""
-    csv = out / "results.csv"
-    if csv.is_file():
-        with csv.open() as f:
-            if sum(1 for _ in f) <= 1:
-                csv.unlink()
+    (out / "results.csv").unlink(missing_ok=True)
     if not existed and out.is_dir() and not any(out.iterdir()):
         out.rmdir()
 
@@ -100,19 +104,17 @@ def _run(args: argparse.Namespace) -> int:
         return 130
     except refused as error:
         bar.close()
-        _remove_if_empty(out, existed)
+        if _rows(out / "results.csv") == 0:
+            _remove_if_empty(out, existed)
         return _fail("run", error, 2)
     except MasterError as error:
         bar.close()
         kept = ""
         csv = out / "results.csv"
-        rows = 0
-        if csv.is_file():
-            with csv.open() as f:
-                rows = sum(1 for _ in f) - 1
+        rows = _rows(csv)
         if isinstance(error, SimulationError) and rows > 0:
             kept = f" ({rows} rows recorded before the error are in {csv})"
-        elif rows <= 0:
+        elif rows == 0:
             _remove_if_empty(out, existed)
         return _fail("run", MasterError(f"{error.args[0]}{kept}"))
     bar.close()

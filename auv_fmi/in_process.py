@@ -22,9 +22,11 @@ from collections.abc import Callable, Mapping
 from pathlib import Path
 
 from master import Runner
-from master.errors import MasterError, SimulationError
+from master.errors import MasterError
+from master.fmi_logging import LEVELS
 from master.recorder import Recorder, Results
 from master.simulation import effective_parameters
+from master.slaves import failure
 
 #: model identifier -> (module, class) of the slave whose code that FMU carries
 SLAVES = {
@@ -33,8 +35,6 @@ SLAVES = {
     "ARCController": ("controller_fmu.slave_arccontroller", "ARCController"),
     "LOSPIDController": ("lospid_fmu.slave_lospidcontroller", "LOSPIDController"),
 }
-LEVELS = {0: logging.INFO, 1: logging.WARNING, 2: logging.WARNING, 3: logging.INFO,
-          4: logging.INFO}
 
 
 class InProcessError(MasterError):
@@ -74,12 +74,9 @@ class Component:
             self.logger.log(LEVELS.get(status, logging.INFO), "[%s] %s", self.name, entry.msg)
         self.slave.log_queue.clear()
         if int(self.slave._status) >= 3 or done is False:
-            at = f" at t = {time:.6g} s" if time is not None else ""
-            said = [m for s, m in self.messages if s >= 1][-3:]
-            detail = ("; the FMU said: " + " | ".join(said)) if said else ""
-            label = "Error" if int(self.slave._status) >= 3 else "Discard"
-            raise SimulationError(f"component {self.name}: {what} failed{at} with "
-                                  f"fmi2{label}{detail}", self.name, time)
+            status = 3 if int(self.slave._status) >= 3 else 2  # fmi2Error, fmi2Discard
+            raise failure(self.name, what, time, status,
+                          [m for s, m in self.messages if s >= 1])
 
 
 def simulate(system: str | Path, stop_time: float | None = None, step: float | None = None,

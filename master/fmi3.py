@@ -33,7 +33,7 @@ from fmpy.fmi3 import (
 )
 
 from master.errors import SimulationError
-from master.slaves import Slave, ValueBuffer
+from master.slaves import Slave, ValueBuffer, reached_time
 
 C_TYPES = {"Float32": fmi3Float32, "Float64": fmi3Float64, "Int8": fmi3Int8,
            "UInt8": fmi3UInt8, "Int16": fmi3Int16, "UInt16": fmi3UInt16, "Int32": fmi3Int32,
@@ -88,7 +88,7 @@ class Slave3(Slave):
                   *self._refs, time=t)
         event, terminate, early, reached = (flag.value for flag in self._flags)
         if terminate:
-            return reached if t <= reached <= t + h else t
+            return reached_time(reached, t, h)
         if early or event:
             self.failed = True
             what = "returned early" if early else "asked for event handling"
@@ -96,9 +96,6 @@ class Slave3(Slave):
                                   f"{what}, which the master does not support (FMI 3.0 "
                                   "event mode and early return)", self.name, t)
         return None
-
-    def ended_itself(self) -> float | None:
-        return None  # FMI 3.0 tells it in fmi3DoStep's terminateSimulation
 
     def get_state(self):
         return self.call("fmi3GetFMUState", self.fmu.getFMUState)

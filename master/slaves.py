@@ -42,6 +42,24 @@ def _gist(message: str) -> str:
     return f"{lines[0]}: {lines[-1]}"
 
 
+def failure(component: str, what: str, time: float | None, status: int,
+            messages: list[str]) -> SimulationError:
+    """The error of a failed call: component, call, time, status and the last of the
+    FMU's own messages (status warning or worse)."""
+    at = f" at t = {time:.6g} s" if time is not None else ""
+    said = [_gist(m) for m in messages if m.strip()]
+    detail = ("; the FMU said: " + " | ".join(said[-3:])) if said else ""
+    label = STATUS_NAMES[status] if 0 <= status < len(STATUS_NAMES) else status
+    return SimulationError(f"component {component}: {what} failed{at} with "
+                           f"fmi2{str(label).capitalize()}{detail}", component, time, status)
+
+
+def reached_time(reached: float, t: float, h: float) -> float:
+    """The time an FMU that ended the simulation reached in the step [t, t + h]; t when
+    it gives none or one outside the step (what is known)."""
+    return reached if t <= reached <= t + h else t
+
+
 class Slave:
     """An FMI 2.0 instance with its log, its liveness and typed get/set by name. The
     FMI 3.0 one (master.fmi3.Slave3) has the same interface."""
@@ -74,13 +92,7 @@ class Slave:
             self.failed = True
             if status >= 4:
                 self.alive = False
-            at = f" at t = {time:.6g} s" if time is not None else ""
-            messages = [_gist(m) for m in self.log.errors() if m.strip()]
-            detail = ("; the FMU said: " + " | ".join(messages[-3:])) if messages else ""
-            label = STATUS_NAMES[status] if 0 <= status < len(STATUS_NAMES) else status
-            raise SimulationError(f"component {self.name}: {what} failed{at} with "
-                                  f"fmi2{str(label).capitalize()}{detail}",
-                                  self.name, time, status) from None
+            raise failure(self.name, what, time, status, self.log.errors()) from None
 
     def instantiate(self) -> None:
         try:
@@ -111,7 +123,7 @@ class Slave:
             reached = self.ended_itself() if error.status == 2 else None
             if reached is None:
                 raise
-            return reached if t <= reached <= t + h else t  # no or an impossible time
+            return reached_time(reached, t, h)
         return None
 
     def get_state(self):
