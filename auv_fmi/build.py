@@ -81,7 +81,7 @@ C_FMUS = {"AUVPlantC": ROOT / "plant_fmu" / "c", "AUVPlantC3": ROOT / "plant_fmu
 #: Headers shared by several C FMUs, copied into sources/ before building (and shipped
 #: there, as the sources of the FMU).
 C_SHARED = (ROOT / "plant_fmu" / "c" / "sources" / "auvplant_model.h",
-            COMMON / "fmi3_unsupported.h")
+            COMMON / "fmi2_unsupported.h", COMMON / "fmi3_unsupported.h")
 
 
 def fmi_version(source: Path) -> str:
