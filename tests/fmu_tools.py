@@ -7,6 +7,7 @@ import shutil
 import subprocess
 import sys
 from pathlib import Path
+from xml.sax.saxutils import quoteattr
 
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
@@ -75,38 +76,63 @@ class Instance:
         shutil.rmtree(self.unzipped, ignore_errors=True)
 
 
-HEADER = '''<?xml version="1.0" encoding="UTF-8"?>
+HEAD = '''<?xml version="1.0" encoding="UTF-8"?>
 <ssd:SystemStructureDescription version="1.0" name="case"
     xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
-    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription">
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues">
   <ssd:System name="case">
     <ssd:Elements>
-{components}
-    </ssd:Elements>
-{connections}
+'''
+TAIL = '''
     <ssd:Annotations>
       <ssc:Annotation type="org.auv-fmi.master">
         <master:CoSimulation xmlns:master="urn:auv-fmi:master" stepSize="0.01"/>
       </ssc:Annotation>
     </ssd:Annotations>
   </ssd:System>
-  <ssd:DefaultExperiment startTime="0" stopTime="1"/>
+  <ssd:DefaultExperiment startTime="0" stopTime="{stop}"/>
 </ssd:SystemStructureDescription>
 '''
 
 
+def component(name: str, fmu: str, values: dict[str, tuple[str, str]] | None = None,
+              connectors: str = "") -> str:
+    """An ssd:Component; ``values``: {variable: (ssv type, value)} as inline bindings."""
+    body = ""
+    if connectors:
+        body += f"<ssd:Connectors>{connectors}</ssd:Connectors>"
+    if values:
+        parameters = "".join(f'<ssv:Parameter name="{n}"><ssv:{k} value={quoteattr(v)}/>'
+                             "</ssv:Parameter>" for n, (k, v) in values.items())
+        body += ("<ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>"
+                 f'<ssv:ParameterSet version="1.0" name="p"><ssv:Parameters>{parameters}'
+                 "</ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues>"
+                 "</ssd:ParameterBinding></ssd:ParameterBindings>")
+    return f'      <ssd:Component name="{name}" source="{fmu}">{body}</ssd:Component>\n'
+
+
+def write_system(folder: Path, name: str, components: str,
+                 connections: list[tuple[str, str, str, str]] = (), stop: float = 0.05) -> Path:
+    """Write ``folder/name.ssd``: these ssd:Component elements (:func:`component`), the
+    connections (start component, connector, end component, connector), a 0.01 s step
+    and a default experiment from 0 to ``stop``."""
+    links = "".join(f'<ssd:Connection startElement="{a}" startConnector="{b}" '
+                    f'endElement="{c}" endConnector="{d}"/>' for a, b, c, d in connections)
+    text = HEAD + components + "    </ssd:Elements>\n"
+    if links:
+        text += f"    <ssd:Connections>{links}</ssd:Connections>\n"
+    path = folder / f"{name}.ssd"
+    path.write_text(text + TAIL.format(stop=stop))
+    return path
+
+
 def system(folder: Path, name: str, components: dict[str, str],
            connections: list[tuple[str, str, str, str]] = ()) -> Path:
-    """Write ``folder/name.ssd`` with these components (name: FMU file) and connections."""
-    parts = "\n".join(f'      <ssd:Component name="{n}" source="{s}"/>'
-                      for n, s in components.items())
-    links = "\n".join(f'      <ssd:Connection startElement="{a}" startConnector="{b}" '
-                      f'endElement="{c}" endConnector="{d}"/>' for a, b, c, d in connections)
-    if links:
-        links = f"    <ssd:Connections>\n{links}\n    </ssd:Connections>"
-    path = folder / f"{name}.ssd"
-    path.write_text(HEADER.format(components=parts, connections=links))
-    return path
+    """Write ``folder/name.ssd`` with these components (name: FMU file) and connections,
+    1 s long."""
+    return write_system(folder, name, "".join(component(n, s) for n, s in components.items()),
+                        connections, stop=1.0)
 
 
 def final_values(results, parameters) -> dict[str, float]:

@@ -21,8 +21,7 @@ from master.results import read_csv
 from master.simulation import Simulation, default_record, load_slaves, make_settings
 from master.ssp import read_system
 from master.validation import check_system
-from tests.fmu_tools import auv_fmi
-from tests.test_fmi_types import component, write_system
+from tests.fmu_tools import auv_fmi, component, write_system
 
 DATA = Path(__file__).parent / "data"
 pytestmark = pytest.mark.skipif(not have_c_toolchain(), reason="needs a C compiler and cmake")

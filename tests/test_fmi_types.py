@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from xml.sax.saxutils import quoteattr
 
 import fmpy
 import numpy as np
@@ -17,60 +16,14 @@ from auv_fmi.build import build_c_fmu, have_c_toolchain
 from master import simulate
 from master.errors import SimulationError, SystemFileError
 from master.results import read_csv
-from tests.fmu_tools import auv_fmi
+from tests.fmu_tools import auv_fmi, component, write_system
 
 DATA = Path(__file__).parent / "data"
 pytestmark = pytest.mark.skipif(not have_c_toolchain(), reason="needs a C compiler and cmake")
 
-HEAD = '''<?xml version="1.0" encoding="UTF-8"?>
-<ssd:SystemStructureDescription version="1.0" name="types"
-    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
-    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
-    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues">
-  <ssd:System name="types">
-    <ssd:Elements>
-'''
-TAIL = '''
-    <ssd:Annotations>
-      <ssc:Annotation type="org.auv-fmi.master">
-        <master:CoSimulation xmlns:master="urn:auv-fmi:master" stepSize="0.01"/>
-      </ssc:Annotation>
-    </ssd:Annotations>
-  </ssd:System>
-  <ssd:DefaultExperiment startTime="0" stopTime="{stop}"/>
-</ssd:SystemStructureDescription>
-'''
 #: the AllTypes output that drives each input of the next instance
 CHAIN = [("r_out", "r_in"), ("i_out", "i_in"), ("e_out", "e_in"), ("b_out", "b_in"),
          ("s_out", "s_in")]
-
-
-def component(name: str, fmu: str, values: dict[str, tuple[str, str]] | None = None,
-              connectors: str = "") -> str:
-    """An ssd:Component; ``values``: {variable: (ssv type, value)} as inline bindings."""
-    body = ""
-    if connectors:
-        body += f"<ssd:Connectors>{connectors}</ssd:Connectors>"
-    if values:
-        parameters = "".join(f'<ssv:Parameter name="{n}"><ssv:{k} value={quoteattr(v)}/>'
-                             "</ssv:Parameter>" for n, (k, v) in values.items())
-        body += ("<ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>"
-                 f'<ssv:ParameterSet version="1.0" name="p"><ssv:Parameters>{parameters}'
-                 "</ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues>"
-                 "</ssd:ParameterBinding></ssd:ParameterBindings>")
-    return f'      <ssd:Component name="{name}" source="{fmu}">{body}</ssd:Component>\n'
-
-
-def write_system(folder: Path, name: str, components: str,
-                 connections: list[tuple[str, str, str, str]] = (), stop: float = 0.05) -> Path:
-    links = "".join(f'<ssd:Connection startElement="{a}" startConnector="{b}" '
-                    f'endElement="{c}" endConnector="{d}"/>' for a, b, c, d in connections)
-    text = HEAD + components + "    </ssd:Elements>\n"
-    if links:
-        text += f"    <ssd:Connections>{links}</ssd:Connections>\n"
-    path = folder / f"{name}.ssd"
-    path.write_text(text + TAIL.format(stop=stop))
-    return path
 
 
 @pytest.fixture(scope="module")

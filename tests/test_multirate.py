@@ -15,8 +15,7 @@ import pytest
 from auv_fmi.build import build_c_fmu, have_c_toolchain
 from master import simulate
 from master.errors import ConfigurationError
-from tests.fmu_tools import auv_fmi
-from tests.test_fmi_types import component, write_system
+from tests.fmu_tools import auv_fmi, component, write_system
 
 DATA = Path(__file__).parent / "data"
 pytestmark = pytest.mark.skipif(not have_c_toolchain(), reason="needs a C compiler and cmake")
