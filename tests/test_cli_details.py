@@ -17,7 +17,7 @@ from fmpy import read_model_description
 from auv_fmi.build import C_FMUS, FMUS, ROOT, have_c_toolchain
 from auv_fmi.cli import parser
 from master.results import read_csv
-from tests.fmu_tools import auv_fmi
+from tests.fmu_tools import AUV_FMI, auv_fmi
 
 NAMES = [spec.identifier for spec in FMUS] + (list(C_FMUS) if have_c_toolchain() else [])
 
@@ -165,3 +165,23 @@ def test_readme_says_what_the_bluerov2_example_gives(paper_ssd, tmp_path):
     readme = " ".join((ROOT / "README.md").read_text().split())
     assert "systems/bluerov2.ssv`; **it does not track**" in readme
     assert printed in readme
+
+
+def test_info_lists_variables_and_names_a_missing_file(fmu_dir, tmp_path):
+    fmu = str(fmu_dir / "ARCController.fmu")
+    done = auv_fmi("info", fmu, cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.startswith("ARCController: 83 parameter, 20 input, 19 output\n")
+    row = next(line.split() for line in done.stdout.splitlines()
+               if line.split()[:1] == ["tau_u_max"])
+    assert row[1:6] == ["Real", "parameter", "fixed", "N", "500.0"]
+    only = auv_fmi("info", fmu, "--causality", "input", cwd=tmp_path)
+    assert only.stdout.startswith("ARCController: 20 input\n")
+    missing = auv_fmi("info", str(tmp_path / "none.fmu"), cwd=tmp_path)
+    assert missing.returncode == 1
+    assert f"{tmp_path / 'none.fmu'} does not exist" in missing.stderr
+    # a reader that goes away (| head, here one that reads nothing) is not an error
+    piped = subprocess.run(["bash", "-c", f"'{AUV_FMI}' info '{fmu}' | true; "
+                            "echo ${PIPESTATUS[0]}"], capture_output=True, text=True,
+                           cwd=tmp_path)
+    assert piped.stdout.strip() == "0" and "Traceback" not in piped.stderr, piped.stderr
