@@ -1,14 +1,27 @@
-"""The controller's ablations on the paper scenario, in-process, same gains throughout."""
+"""The controller's ablations on the paper scenario, and the vehicles table, in-process."""
 
 from __future__ import annotations
 
 import math
 from concurrent.futures import ProcessPoolExecutor
+from dataclasses import replace
 
 from auv_fmi.closed_loop import Scenario, simulate
 from auv_fmi.metrics import tracking_metrics
-from auv_fmi.vehicles import BLUEROV2, controller_for
+from auv_fmi.vehicles import VEHICLES, controller_for, scaled_disturbance
 from controller_fmu import ARCParameters
+
+
+def vehicle_scenario(name: str, **controller) -> Scenario:
+    """The paper scenario with vehicle ``name`` of auv_fmi.vehicles.VEHICLES, its thrust
+    limits, the paper's disturbance scaled to its mass, and on the controller only the
+    vehicle's values and limits (plus ``controller`` overrides)."""
+    vehicle, limits = VEHICLES[name]
+    return Scenario(vehicle=vehicle, disturbance=scaled_disturbance(vehicle),
+                    controller=replace(controller_for(vehicle, limits), **controller))
+
+
+PAPER_COURSE = {"crab_compensation": False}
 
 CASES: dict[str, Scenario] = {
     "ARC, defaults": Scenario(),
@@ -18,20 +31,30 @@ CASES: dict[str, Scenario] = {
         Scenario(controller=ARCParameters(cross_track=False)),
     "no actuator limits": Scenario(controller=ARCParameters(
         tau_u_max=1e9, tau_r_max=1e9, tau_w_max=1e9)),
-    "BlueROV2, same gains": Scenario(vehicle=BLUEROV2, controller=controller_for(BLUEROV2)),
-    "BlueROV2, gains scaled by mass": Scenario(
-        vehicle=BLUEROV2, controller=controller_for(BLUEROV2, scale_gains=True)),
+    "m_u 300 / m_v 230": vehicle_scenario("heavy_surge"),
+    "m_u 300 / m_v 230, paper's course law": vehicle_scenario("heavy_surge", **PAPER_COURSE),
+    "m_u = m_v = 265": vehicle_scenario("equal_masses"),
+    "m_u = m_v = 265, paper's course law": vehicle_scenario("equal_masses", **PAPER_COURSE),
+    "BlueROV2": vehicle_scenario("bluerov2"),
+    "BlueROV2, paper's course law": vehicle_scenario("bluerov2", **PAPER_COURSE),
 }
 
+#: The vehicles table of the README: every vehicle with only its values and limits set.
+VEHICLE_CASES: dict[str, Scenario] = {name: vehicle_scenario(name) for name in VEHICLES}
 
-def _run(name: str) -> tuple[str, dict[str, float]]:
-    return name, tracking_metrics(simulate(CASES[name]))
+
+def _run(case: tuple[str, str]) -> tuple[str, dict[str, float]]:
+    table, name = case
+    return name, tracking_metrics(simulate({"cases": CASES, "vehicles": VEHICLE_CASES}[table][
+        name]))
 
 
-def run_all(workers: int = 2) -> dict[str, dict[str, float]]:
-    """Metrics of every case, in CASES order."""
+def run_all(workers: int = 2, table: str = "cases") -> dict[str, dict[str, float]]:
+    """Metrics of every case of ``table`` ("cases": CASES, "vehicles": VEHICLE_CASES), in
+    its order."""
+    names = CASES if table == "cases" else VEHICLE_CASES
     with ProcessPoolExecutor(max_workers=workers) as pool:
-        return dict(pool.map(_run, CASES))
+        return dict(pool.map(_run, [(table, name) for name in names]))
 
 
 def table(results: dict[str, dict[str, float]]) -> str:

@@ -339,7 +339,8 @@ def _sweep(args: argparse.Namespace) -> int:
 def _ablation(args: argparse.Namespace) -> int:
     from auv_fmi import ablation
 
-    table = ablation.table(ablation.run_all(workers=args.workers))
+    which = "vehicles" if args.vehicles else "cases"
+    table = ablation.table(ablation.run_all(workers=args.workers, table=which))
     print(table)
     if args.out:
         Path(args.out).write_text(table + "\n")
@@ -487,6 +488,9 @@ def parser() -> argparse.ArgumentParser:
 
     ablation = command("ablation", help="the controller's ablation table")
     ablation.add_argument("--workers", type=int, default=2)
+    ablation.add_argument("--vehicles", action="store_true",
+                          help="the vehicles table instead: each vehicle with only its "
+                               "values and thrust limits set on the controller")
     ablation.add_argument("--out", help="also write the table to this file")
     ablation.set_defaults(run=_ablation)
 

@@ -16,10 +16,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from controller_fmu.adaptation import RLSEstimator, regression
+from controller_fmu.crab import alos_rate, crab_angle, sideslip_weight, sway_force
+from controller_fmu.design import derive
 from controller_fmu.filters import CommandFilter, RegressionFilter
 from controller_fmu.guidance import (
     blend_angles,
     clamp,
+    path_course,
     safe_inverse,
     sideslip,
     soft_switch,
@@ -53,13 +56,14 @@ class Objectives:
     alpha_r: float
     alpha_w: float
     beta: float
+    e_c: float  # cross-track error, for the ALOS integral
 
 
 class ARCController:
     """ARC + backstepping trajectory-tracking controller for the 4-DOF AUV."""
 
     def __init__(self, params: ARCParameters | None = None):
-        self.p = p = params or ARCParameters()
+        self.p = p = derive(params or ARCParameters())
         self.rls = RLSEstimator(p.vector("_hat0"), p.vector("_min"), p.vector("_max"),
                                 p.vector("Gamma0"), p.mu, p.kappa, p.lambda_M)
         self.span = tuple(hi - lo for lo, hi in zip(p.vector("_min"), p.vector("_max")))
@@ -67,6 +71,12 @@ class ARCController:
         self.regression_filter = RegressionFilter(p.tau_f, n_linear=13, n_held=3)
         self.time: float | None = None  # time of the previous sample
         self.beta = 0.0  # sideslip at the previous sample
+        # crab angle: w of the steered angle, feed-forward and ALOS integral at the
+        # previous sample, and the ALOS rate there (controller_fmu.crab)
+        self.weight = 1.0  # recomputed at every sample from the estimated masses
+        self.beta_ff = 0.0
+        self.beta_i = 0.0
+        self.beta_i_rate = 0.0
         self.signals: np.ndarray | None = None  # regression signals at the previous sample
         self.applied = (0.0, 0.0, 0.0)  # thrust held since the previous sample
         self.outputs = dict.fromkeys(OUTPUTS, 0.0)
@@ -84,6 +94,7 @@ class ARCController:
             "regression_linear": None if f.linear is None else f.linear.tolist(),
             "regression_held": None if f.held is None else f.held.tolist(),
             "time": self.time, "beta": self.beta,
+            "crab": [self.weight, self.beta_ff, self.beta_i, self.beta_i_rate],
             "signals": None if self.signals is None else self.signals.tolist(),
             "applied": list(self.applied), "outputs": dict(self.outputs),
         }
@@ -101,13 +112,19 @@ class ARCController:
         f.held = None if state["regression_held"] is None else np.array(
             state["regression_held"], float)
         self.time, self.beta = state["time"], state["beta"]
+        self.weight, self.beta_ff, self.beta_i, self.beta_i_rate = state["crab"]
         self.signals = None if state["signals"] is None else np.array(state["signals"], float)
         self.applied = tuple(state["applied"])
         self.outputs = dict(state["outputs"])
 
     # ------------------------------------------------------------------ objectives
-    def objectives(self, state, ref, betadot: float) -> Objectives:
-        """Errors (5)-(9) and virtual controls (13)-(15), (19)-(20), blended."""
+    def objectives(self, state, ref, betadot: float, crab: tuple[float, float] = (0.0, 0.0),
+                   weight: float = 1.0) -> Objectives:
+        """Errors (5)-(9) and virtual controls (13)-(15), (19)-(20), blended.
+
+        The steered angle is psi + w beta + (1 - w) beta_hat, with ``crab`` = (beta_hat,
+        its rate) and ``weight`` = w: w = 1 is the paper's course psi + beta (6), (9);
+        w < 1 steers the heading with the crab angle compensated (controller_fmu.crab)."""
         p = self.p
         x, y, z, psi, u, v, r, _ = state
         x_d, y_d, z_d, dx_d, dy_d, dz_d, ddx_d, ddy_d = ref[:8]
@@ -129,13 +146,11 @@ class ARCController:
             -v * y_eb + x_ew * dx_d + y_ew * dy_d - p.k_rho * distance2)
 
         # tracking stage: (8), (9), (19), (20), plus the cross-track term of ERRATA.md
-        path = math.atan2(dy_d, dx_d)
-        path_rate = (ddy_d * dx_d - ddx_d * dy_d) / max(dx_d * dx_d + dy_d * dy_d,
-                                                         p.speed_scale**2)
+        path, path_rate = path_course(dx_d, dy_d, ddx_d, ddy_d, p.speed_scale)
         course_t, course_t_rate = path, path_rate
+        cp, sp = math.cos(path), math.sin(path)
+        e_c = -sp * x_ew + cp * y_ew
         if p.cross_track:  # chi_T = chi_path - atan(e_c / Delta)
-            cp, sp = math.cos(path), math.sin(path)
-            e_c = -sp * x_ew + cp * y_ew
             e_c_rate = -path_rate * (cp * x_ew + sp * y_ew) - sp * xdot_ew + cp * ydot_ew
             ratio = e_c / p.lookahead
             course_t = path - math.atan(ratio)
@@ -146,7 +161,8 @@ class ARCController:
         sigma = soft_switch(distance, p.switch_distance)
         course_d = blend_angles(sigma, los, course_t)
         course_d_rate = sigma * los_rate + (1.0 - sigma) * course_t_rate
-        gamma_e = wrap(course - course_d)
+        beta_hat, beta_hat_rate = crab
+        gamma_e = wrap(psi + weight * beta + (1.0 - weight) * beta_hat - course_d)
         z_e = z - z_d  # (7)
         return Objectives(
             stage=sigma,
@@ -156,11 +172,31 @@ class ARCController:
             x_eb=x_eb,
             alpha_u=clamp(sigma * alpha_u_a + (1.0 - sigma) * alpha_u_t, p.alpha_u_min,
                           p.alpha_u_max),
-            alpha_r=clamp(-betadot + course_d_rate - p.k_gamma * gamma_e, -p.alpha_r_max,
-                          p.alpha_r_max),
+            alpha_r=clamp(-weight * betadot - (1.0 - weight) * beta_hat_rate + course_d_rate
+                          - p.k_gamma * gamma_e, -p.alpha_r_max, p.alpha_r_max),
             alpha_w=clamp(dz_d - p.k_z * z_e, -p.alpha_w_max, p.alpha_w_max),  # (15)
             beta=beta,
+            e_c=e_c,
         )
+
+    def _crab(self, state, ref, dt: float, first: bool) -> tuple[float, float]:
+        """beta_hat = feed-forward + ALOS integral, and its rate (controller_fmu.crab).
+
+        The feed-forward is the steady crab angle of the sway equation (3) along the
+        reference, for the sway force that a disturbance observer sees: the same filtered
+        regression signals as (24)-(27), with the estimated masses."""
+        if not self.p.crab_compensation:
+            return 0.0, 0.0
+        p, th, lin_f = self.p, self.rls.theta, self.regression_filter.linear
+        _, turn_rate = path_course(ref[3], ref[4], ref[6], ref[7], p.speed_scale)
+        f_v = sway_force(th[0], th[1], state[5], lin_f[1], lin_f[5], lin_f[10], p.tau_f)
+        beta_ff = crab_angle(math.hypot(ref[3], ref[4]), turn_rate, th[0], f_v, p.k_v,
+                             p.k_vv, p.crab_max)
+        rate = 0.0 if first or dt <= 0.0 else (beta_ff - self.beta_ff) / dt
+        self.beta_ff = beta_ff
+        if not first:
+            self.beta_i = clamp(self.beta_i + dt * self.beta_i_rate, -p.crab_max, p.crab_max)
+        return beta_ff + self.beta_i, rate + self.beta_i_rate
 
     # ------------------------------------------------------------------ adaptation
     def _signals(self, state, damping) -> np.ndarray:
@@ -202,7 +238,14 @@ class ARCController:
         first = self.time is None
         beta_now = sideslip(u, v, p.speed_scale)
         betadot = 0.0 if first or dt <= 0.0 else wrap(beta_now - self.beta) / dt
-        obj = self.objectives(state, ref, betadot)
+        if p.crab_compensation:  # w from the current mass estimates
+            self.weight = sideslip_weight(self.rls.theta[0], self.rls.theta[1],
+                                          p.course_authority)
+        crab = self._crab(state, ref, dt, first)
+        obj = self.objectives(state, ref, betadot, crab, self.weight)
+        if p.crab_compensation:  # ALOS: integrate in the tracking stage only
+            self.beta_i_rate = (1.0 - obj.stage) * alos_rate(obj.e_c, p.lookahead,
+                                                             p.alos_gain)
         alphas = (obj.alpha_u, obj.alpha_r, obj.alpha_w)
         rates = [f.update(a, dt)[1] for f, a in zip(self.filters, alphas)]
         ad_u, ad_r, ad_w = rates

@@ -65,3 +65,12 @@ def safe_inverse(value: float, scale: float) -> float:
     """1/value regularised as value / (value^2 + scale^2): used for 1/x_eb in (13), which
     is singular whenever the reference point is abeam."""
     return value / (value * value + scale * scale)
+
+
+def path_course(dx_d: float, dy_d: float, ddx_d: float, ddy_d: float, speed_scale: float
+                ) -> tuple[float, float]:
+    """Course of the reference path atan2(ydot_d, xdot_d) of (9) and its rate
+    (yddot_d xdot_d - xddot_d ydot_d) / (xdot_d^2 + ydot_d^2) of (20), the denominator
+    floored at speed_scale^2 (the rate is undefined where the reference stops)."""
+    rate = (ddy_d * dx_d - ddx_d * dy_d) / max(dx_d * dx_d + dy_d * dy_d, speed_scale**2)
+    return math.atan2(dy_d, dx_d), rate

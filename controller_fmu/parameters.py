@@ -1,5 +1,8 @@
-"""Parameters of the ARC controller, their defaults (tuned for the paper scenario with the
-default vehicle) and their checks.
+"""Parameters of the ARC controller, their defaults and their checks.
+
+The controller takes the vehicle's nominal model (m_u ... W, k_u ... k_ww, the default
+vehicle's by default) and thrust limits; every gain, bound, initial estimate and Gamma0
+entry left at 0 is derived from them (controller_fmu.design, docs/controller.md).
 
 theta = [m_u, m_v, m_r, m_w, W, sigma_u, sigma_v, sigma_r, sigma_w], eq (26). Each entry
 has an initial estimate ``<name>_hat0``, bounds ``<name>_min``/``<name>_max`` for the
@@ -10,45 +13,26 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass, fields
 
+from controller_fmu.design import DERIVED, THETA_NAMES, pending
 from fmu_common.validate import ParameterError, finite, nonnegative, positive
 
-THETA_NAMES = ("m_u", "m_v", "m_r", "m_w", "W", "sigma_u", "sigma_v", "sigma_r", "sigma_w")
-
-# Default vehicle (plant_fmu.core.VehicleParameters): nominal masses for the bounds.
-_NOMINAL_MASS = {"m_u": 215.0, "m_v": 265.0, "m_r": 80.0, "m_w": 265.0}
-_BOUNDS = {"W": 10.0, "sigma_u": 20.0, "sigma_v": 20.0, "sigma_r": 5.0, "sigma_w": 10.0}
-_GAMMA0 = {"m_u": 50.0, "m_v": 50.0, "m_r": 0.5, "m_w": 50.0, "W": 50.0, "sigma_u": 50.0,
-           "sigma_v": 50.0, "sigma_r": 5.0, "sigma_w": 50.0}
-
-BOOLEAN_NAMES = ("adaptation", "robust", "cross_track")
-# Parameters that may have any sign, or be zero; every other number must be > 0.
-_SIGNED = {f"{name}{suffix}" for name in _BOUNDS for suffix in ("_hat0", "_min", "_max")}
-_ZERO_ALLOWED = {"mu", "kappa", "alpha_u_min", "delta_bound_u", "delta_bound_r",
-                 "delta_bound_w", "k_u", "k_uu", "k_v", "k_vv", "k_r", "k_rr", "k_w", "k_ww",
-                 "x_eb_scale", "speed_scale", "los_distance_min"}
-
-
-def theta_defaults() -> dict[str, float]:
-    """Initial estimates (masses at 70 %, W and sigma at 0), bounds (masses 0.5-1.5x
-    nominal) and Gamma0 for the default vehicle."""
-    values: dict[str, float] = {}
-    for name in THETA_NAMES:
-        if name in _NOMINAL_MASS:
-            nominal = _NOMINAL_MASS[name]
-            values |= {f"{name}_hat0": 0.7 * nominal, f"{name}_min": 0.5 * nominal,
-                       f"{name}_max": 1.5 * nominal}
-        else:
-            values |= {f"{name}_hat0": 0.0, f"{name}_min": -_BOUNDS[name],
-                       f"{name}_max": _BOUNDS[name]}
-        values[f"Gamma0_{name}"] = _GAMMA0[name]
-    return values
+BOOLEAN_NAMES = ("adaptation", "robust", "cross_track", "crab_compensation")
+# Parameters that may have any sign, or be zero; every other number must be > 0, or 0 where
+# it is derived from the vehicle (controller_fmu.design.DERIVED).
+_SIGNED = {f"{name}{suffix}" for name in THETA_NAMES[4:] for suffix in ("_hat0", "_min", "_max")}
+_SIGNED |= {"W"}
+_ZERO_ALLOWED = {"mu", "kappa", "alpha_u_min", "k_u", "k_uu", "k_v", "k_vv", "k_r", "k_rr",
+                 "k_w", "k_ww", "x_eb_scale", "speed_scale", "los_distance_min",
+                 "alos_gain", *DERIVED}
 
 
 def _theta_fields(cls):
-    """Add the 4 x 9 theta parameters to ``cls`` as dataclass fields with defaults."""
-    for name, value in theta_defaults().items():
-        cls.__annotations__[name] = float
-        setattr(cls, name, value)
+    """Add the 4 x 9 theta parameters to ``cls`` as dataclass fields, all 0: derived from
+    the vehicle (sigma_*_hat0: 0 is also their derived value)."""
+    for name in THETA_NAMES:
+        for field_name in (f"{name}_hat0", f"{name}_min", f"{name}_max", f"Gamma0_{name}"):
+            cls.__annotations__[field_name] = float
+            setattr(cls, field_name, 0.0)
     return cls
 
 
@@ -62,19 +46,21 @@ class ARCParameters:
     k_gamma: float = 2.0  # 1/s
     k_z: float = 5.0  # 1/s
     # -- speed loops (39)-(46): linear feedback k_is1, backstepping k_ib --
-    k_us1: float = 632.0  # N s/m
-    k_rs1: float = 571.0  # N m s/rad
-    k_ws1: float = 508.0  # N s/m
-    k_ub: float = 1265.0  # N/m
-    k_rb: float = 286.0  # N m/rad
-    k_wb: float = 20340.0  # N/m
-    # -- robust term (42)-(43) --
-    eps_u: float = 12.6  # W (N m/s)
-    eps_r: float = 1429.0
-    eps_w: float = 1.02
-    delta_bound_u: float = 10.0  # N, bound on |Delta_u| in h_u
-    delta_bound_r: float = 0.5  # N m
-    delta_bound_w: float = 5.0  # N
+    # 0: derived from the vehicle (controller_fmu.design): 632, 571, 508, 1265, 286, 20340
+    # for the default vehicle
+    k_us1: float = 0.0  # N s/m
+    k_rs1: float = 0.0  # N m s/rad
+    k_ws1: float = 0.0  # N s/m
+    k_ub: float = 0.0  # N/m
+    k_rb: float = 0.0  # N m/rad
+    k_wb: float = 0.0  # N/m
+    # -- robust term (42)-(43); 0: derived (12.6, 1429, 1.02; 10 N, 0.5 N m, 5 N) --
+    eps_u: float = 0.0  # W (N m/s)
+    eps_r: float = 0.0
+    eps_w: float = 0.0
+    delta_bound_u: float = 0.0  # N, bound on |Delta_u| in h_u
+    delta_bound_r: float = 0.0  # N m
+    delta_bound_w: float = 0.0  # N
     slope_cap_u: float = 0.5  # robust slope <= cap * m_min / h (sampling limit)
     slope_cap_r: float = 0.5
     slope_cap_w: float = 1.0
@@ -96,6 +82,16 @@ class ARCParameters:
     mu: float = 0.0  # forgetting factor
     kappa: float = 0.1  # normalisation
     lambda_M: float = 1000.0  # covariance frozen above this eigenvalue
+    # -- course strategy (controller_fmu.crab) --
+    course_authority: float = 0.15  # kappa: least direct gain of r on the steered angle
+    alos_gain: float = 0.02  # 1/(m s), gamma of the ALOS crab-angle integral
+    crab_max: float = 1.0  # rad, bound of the crab angle and of its ALOS integral
+    # -- the vehicle's nominal model (same names as the plant) --
+    m_u: float = 215.0  # kg
+    m_v: float = 265.0  # kg
+    m_r: float = 80.0  # kg m2
+    m_w: float = 265.0  # kg
+    W: float = -5.0  # N
     # -- known damping (same names as the plant) --
     k_u: float = 70.0
     k_uu: float = 100.0
@@ -113,6 +109,7 @@ class ARCParameters:
     adaptation: bool = True
     robust: bool = True
     cross_track: bool = True
+    crab_compensation: bool = True
 
     def __post_init__(self) -> None:
         values = asdict(self)
@@ -131,6 +128,13 @@ class ARCParameters:
         if self.alpha_u_min >= self.alpha_u_max:
             raise ParameterError(f"parameter alpha_u_min = {self.alpha_u_min} must be below "
                                  f"alpha_u_max = {self.alpha_u_max}")
+        if self.course_authority > 1.0:
+            raise ParameterError(f"parameter course_authority = {self.course_authority} must "
+                                 "be at most 1 (1: steer the heading alone)")
+        if self.crab_max >= 1.5:
+            raise ParameterError(f"parameter crab_max = {self.crab_max} must be below 1.5 rad")
+        if pending(self):  # checked once derived (controller_fmu.design.derive)
+            return
         for name in THETA_NAMES:
             low, high = values[f"{name}_min"], values[f"{name}_max"]
             start = values[f"{name}_hat0"]
@@ -140,6 +144,9 @@ class ARCParameters:
             if not low <= start <= high:
                 raise ParameterError(f"parameter {name}_hat0 = {start} is outside "
                                      f"[{name}_min, {name}_max] = [{low}, {high}]")
+        for name in DERIVED:
+            if name not in _SIGNED and values[name] <= 0.0:
+                raise ParameterError(f"parameter {name} = {values[name]} must be > 0")
         if max(values[f"Gamma0_{n}"] for n in THETA_NAMES) > self.lambda_M:
             raise ParameterError("parameter lambda_M = "
                                  f"{self.lambda_M} is below the largest Gamma0 entry")
@@ -199,19 +206,34 @@ DESCRIPTIONS = {
     "k_rr": "known quadratic yaw damping [N m s2/rad2]",
     "k_w": "known linear heave damping [N s/m]",
     "k_ww": "known quadratic heave damping [N s2/m2]",
+    "course_authority": "least direct gain of the yaw rate on the steered angle [1]",
+    "alos_gain": "gain of the ALOS crab-angle integral [1/m/s]",
+    "crab_max": "bound of the crab angle and of its ALOS integral [rad]",
+    "m_u": "nominal surge mass, with added mass [kg]",
+    "m_v": "nominal sway mass, with added mass [kg]",
+    "m_r": "nominal yaw inertia, with added inertia [kg m2]",
+    "m_w": "nominal heave mass, with added mass [kg]",
+    "W": "nominal net weight, z down [N]",
     "tau_u_max": "surge thrust limit [N]",
     "tau_r_max": "yaw moment limit [N m]",
     "tau_w_max": "heave thrust limit [N]",
     "adaptation": "run the RLS adaptation (false freezes theta_hat)",
     "robust": "use the robust term tau_is2",
     "cross_track": "add the line-of-sight cross-track term (false: the paper as printed)",
+    "crab_compensation": "steer the heading with the crab angle compensated (false: the "
+                         "paper's course law through r)",
 }
 THETA_UNITS = {"m_u": "kg", "m_v": "kg", "m_r": "kg m2", "m_w": "kg", "W": "N",
                "sigma_u": "N", "sigma_v": "N", "sigma_r": "N m", "sigma_w": "N"}
 
 
 def description(name: str) -> str:
-    """Description (with unit) of parameter ``name``."""
+    """Description (with unit) of parameter ``name``; a derivable one says so."""
+    text = _description(name)
+    return f"{text}; 0: derived from the vehicle" if name in DERIVED else text
+
+
+def _description(name: str) -> str:
     if name in DESCRIPTIONS:
         return DESCRIPTIONS[name]
     if name.startswith("Gamma0_"):

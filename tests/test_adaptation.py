@@ -8,9 +8,10 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
 from controller_fmu.adaptation import RLSEstimator, project, regression
+from controller_fmu.design import derive
 from controller_fmu.parameters import ARCParameters
 
-P = ARCParameters()
+P = derive(ARCParameters())
 LOW, HIGH = np.array(P.vector("_min")), np.array(P.vector("_max"))
 TRUE = np.array([215.0, 265.0, 80.0, 265.0, -5.0, 10.0, 10.0, 0.0, 5.0])
 

@@ -8,6 +8,7 @@ import pytest
 from auv_fmi.closed_loop import Scenario, simulate
 from auv_fmi.metrics import tracking_metrics
 from controller_fmu import THETA_NAMES, ARCParameters
+from controller_fmu.design import derive
 from plant_fmu.core import Disturbance
 from reference_fmu.core import Helix
 
@@ -36,7 +37,7 @@ def test_paper_scenario_estimates(paper_run):
     for name, truth in (("sigma_u", disturbance.sigma_u), ("sigma_v", disturbance.sigma_v)):
         assert abs(m[f"mean_{name}_hat"] - truth) <= 0.05 * abs(truth) + 0.1
     assert abs(m["mean_W_plus_sigma_w_hat"] - (W + disturbance.sigma_w)) <= 0.1
-    p = ARCParameters()
+    p = derive(ARCParameters())
     for name in THETA_NAMES:
         estimate = results[f"controller.{name}_hat"]
         assert estimate.min() >= getattr(p, f"{name}_min")

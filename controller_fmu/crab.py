@@ -1,0 +1,68 @@
+"""The crab angle the heading must hold so that the course follows the path: a
+feed-forward from the sway model and an adaptive line-of-sight (ALOS) correction.
+
+Why (COURSE-CONTROL.md): from the yaw rate r to the course chi = psi + beta the vehicle's
+transfer function ((1 - m_u/m_v) s + a) / (s (s + a)), a = d_v / m_v, has a zero in the
+right half plane when m_u > m_v. The paper steers chi through r, which inverts that zero;
+steering the heading psi (which r drives with gain 1 for any masses) to chi_d - beta_hat
+does not. beta_hat is the crab angle: the sideslip that the sway equation (3),
+
+    m_v vdot = -m_u u r - d_v v + f_v,        f_v = -sigma_u sin psi + sigma_v cos psi,
+
+settles to along the reference (vdot = 0, u and r the reference's speed and turn rate,
+f_v the sway force of the disturbances as an observer sees it), plus an ALOS integral of
+the cross-track error for what the model misses (Fossen 2023, IEEE TCST 31(6)). Plain
+floats; every function is pure.
+"""
+
+from __future__ import annotations
+
+import math
+
+
+def steady_sway(force: float, k_v: float, k_vv: float, v_max: float) -> float:
+    """The sway speed v with (k_v + k_vv |v|) v = force, limited to +-v_max: the root of
+    the quadratic, or force / k_v without quadratic damping; +-v_max without damping."""
+    magnitude = abs(force)
+    if k_vv > 0.0:
+        speed = 2.0 * magnitude / (k_v + math.sqrt(k_v * k_v + 4.0 * k_vv * magnitude))
+    elif k_v > 0.0:
+        speed = magnitude / k_v
+    else:
+        speed = v_max
+    return math.copysign(min(speed, v_max), force)
+
+
+def sway_force(m_u: float, m_v: float, v: float, v_f: float, ur_f: float, dvv_f: float,
+               tau_f: float) -> float:
+    """The body-frame sway force of the disturbances, H_f(s) f_v, from the sway equation
+    (3): f_v = m_v vdot + m_u u r + d_v v, each term filtered by H_f = 1/(tau_f s + 1) as
+    in (24) (H_f s v = (v - v_f) / tau_f), so no acceleration is measured. With the true
+    masses it does not depend on the control: the observer adds no feedback of r."""
+    return m_v * (v - v_f) / tau_f + m_u * ur_f + dvv_f
+
+
+def crab_angle(speed: float, turn_rate: float, m_u: float, f_v: float, k_v: float,
+               k_vv: float, beta_max: float) -> float:
+    """The steady crab angle beta = atan2(v, u) of the sway equation (3) with vdot = 0,
+    at surge ``speed`` and yaw rate ``turn_rate`` (the reference's) and sway force f_v:
+    (k_v + k_vv |v|) v = -m_u u r + f_v. Limited to +-beta_max."""
+    if speed <= 0.0:
+        return 0.0
+    v = steady_sway(-m_u * speed * turn_rate + f_v, k_v, k_vv, speed * math.tan(beta_max))
+    return math.atan2(v, speed)
+
+
+def alos_rate(e_c: float, lookahead: float, gain: float) -> float:
+    """ALOS crab-angle adaptation beta_i' = gamma Delta e_c / sqrt(Delta^2 + e_c^2)
+    (Fossen 2023): an integral of the cross-track error whose rate is bounded by
+    gamma Delta, so a large error does not wind it up."""
+    return gain * lookahead * e_c / math.sqrt(lookahead * lookahead + e_c * e_c)
+
+
+def sideslip_weight(m_u: float, m_v: float, authority: float) -> float:
+    """Weight w of the measured sideslip in the steered angle psi + w beta + (1 - w)
+    beta_hat: w = min(1, (1 - kappa) m_v / m_u). With it the yaw rate's direct gain on
+    the steered angle, 1 - w m_u / m_v, is at least kappa = ``authority`` > 0, so the
+    internal sway dynamics of the closed loop stay stable (pole -a / (1 - w m_u / m_v))."""
+    return min(1.0, (1.0 - authority) * m_v / m_u)
