@@ -4,6 +4,7 @@ system) and the summary plot."""
 from __future__ import annotations
 
 import csv
+import itertools
 import math
 from pathlib import Path
 
@@ -175,3 +176,47 @@ def plot_sweep(rows: list[dict], path: Path, threshold: float = 0.02) -> Path:
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
+
+
+def binned_table(rows: list[dict], value, edges: list[float], label: str,
+                 threshold: float = 0.02) -> str:
+    """Markdown: the runs split into bins of ``value(row)`` (a function of a row, e.g. a
+    mass ratio) at ``edges``; per bin and system the runs, the share below
+    ``threshold``, the median and the worst max horizontal error. Failed runs count as
+    not below and are left out of median and worst."""
+    groups = _by_system(rows)
+    bounds = [-math.inf, *edges, math.inf]
+    head = f"| {label} | runs |"
+    for system in groups:
+        name = Path(system).stem
+        head += f" {name} below {threshold:g} m | {name} median [m] | {name} worst [m] |"
+    lines = [head, "|---|---|" + "---|---|---|" * len(groups)]
+    for low, high in itertools.pairwise(bounds):
+        name = (f"< {high:g}" if low == -math.inf else f">= {low:g}" if high == math.inf
+                else f"{low:g} to {high:g}")
+        cells, count = [], 0
+        for group in groups.values():
+            inside = [r for r in group if low <= value(r) < high]
+            count = len(inside)
+            error = np.array([r["horizontal_max"] for r in inside
+                              if r["status"] == "ok" and not math.isnan(r["horizontal_max"])])
+            below = int(np.sum(error < threshold))
+            cells.append(f"{below} of {count}" + (f" | {np.median(error):.4f} | "
+                                                  f"{error.max():.4f}" if error.size else
+                                                  " | - | -"))
+        lines.append(f"| {name} | {count} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def worse_runs(rows: list[dict], system: str, reference: str) -> list[int]:
+    """The runs (by number) in which ``system``'s max horizontal error is not below
+    ``reference``'s on the same parameter set (a failed run of ``system`` counts)."""
+    by_run = {(r["system"], r["run"]): r for r in rows}
+    worse = []
+    for (name, run), row in sorted(by_run.items()):
+        other = by_run.get((reference, run))
+        if name != system or other is None or other["status"] != "ok":
+            continue
+        if row["status"] != "ok" or not row["horizontal_max"] < other["horizontal_max"]:
+            worse.append(run)
+    return worse

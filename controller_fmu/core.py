@@ -16,7 +16,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from controller_fmu.adaptation import RLSEstimator, regression
-from controller_fmu.crab import alos_rate, crab_angle, sideslip_weight, sway_force
+from controller_fmu.crab import (
+    alos_rate,
+    crab_angle,
+    sideslip_filter_bandwidth,
+    sideslip_weight,
+    sway_force,
+)
 from controller_fmu.design import derive
 from controller_fmu.filters import CommandFilter, RegressionFilter
 from controller_fmu.guidance import (
@@ -71,11 +77,13 @@ class ARCController:
         self.regression_filter = RegressionFilter(p.tau_f, n_linear=13, n_held=3)
         self.time: float | None = None  # time of the previous sample
         self.beta = 0.0  # sideslip at the previous sample
-        # crab angle: w of the steered angle, feed-forward and ALOS integral at the
-        # previous sample, and the ALOS rate there (controller_fmu.crab)
+        # crab angle (controller_fmu.crab): w of the steered angle; at the previous
+        # sample the feed-forward, the low-passed sideslip deviation, the ALOS integral
+        # and its rate
         self.weight = 1.0  # recomputed at every sample from the estimated masses
         self.beta_ff = 0.0
         self.beta_i = 0.0
+        self.beta_lp = 0.0
         self.beta_i_rate = 0.0
         self.signals: np.ndarray | None = None  # regression signals at the previous sample
         self.applied = (0.0, 0.0, 0.0)  # thrust held since the previous sample
@@ -94,7 +102,7 @@ class ARCController:
             "regression_linear": None if f.linear is None else f.linear.tolist(),
             "regression_held": None if f.held is None else f.held.tolist(),
             "time": self.time, "beta": self.beta,
-            "crab": [self.weight, self.beta_ff, self.beta_i, self.beta_i_rate],
+            "crab": [self.weight, self.beta_ff, self.beta_lp, self.beta_i, self.beta_i_rate],
             "signals": None if self.signals is None else self.signals.tolist(),
             "applied": list(self.applied), "outputs": dict(self.outputs),
         }
@@ -112,7 +120,8 @@ class ARCController:
         f.held = None if state["regression_held"] is None else np.array(
             state["regression_held"], float)
         self.time, self.beta = state["time"], state["beta"]
-        self.weight, self.beta_ff, self.beta_i, self.beta_i_rate = state["crab"]
+        (self.weight, self.beta_ff, self.beta_lp, self.beta_i,
+         self.beta_i_rate) = state["crab"]
         self.signals = None if state["signals"] is None else np.array(state["signals"], float)
         self.applied = tuple(state["applied"])
         self.outputs = dict(state["outputs"])
@@ -194,6 +203,14 @@ class ARCController:
                              p.k_vv, p.crab_max)
         rate = 0.0 if first or dt <= 0.0 else (beta_ff - self.beta_ff) / dt
         self.beta_ff = beta_ff
+        # the measured sideslip's deviation from it, low-passed below the course zero
+        omega = sideslip_filter_bandwidth(th[0], th[1], p.k_v, p.crab_filter_share,
+                                          p.crab_filter_max)
+        deviation = sideslip(state[4], state[5], p.speed_scale) - beta_ff
+        if not first:
+            self.beta_lp += (1.0 - math.exp(-omega * dt)) * (deviation - self.beta_lp)
+        beta_ff += self.beta_lp
+        rate += omega * (deviation - self.beta_lp)
         if not first:
             self.beta_i = clamp(self.beta_i + dt * self.beta_i_rate, -p.crab_max, p.crab_max)
         return beta_ff + self.beta_i, rate + self.beta_i_rate

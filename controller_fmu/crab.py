@@ -60,6 +60,20 @@ def alos_rate(e_c: float, lookahead: float, gain: float) -> float:
     return gain * lookahead * e_c / math.sqrt(lookahead * lookahead + e_c * e_c)
 
 
+def sideslip_filter_bandwidth(m_u: float, m_v: float, k_v: float, share: float,
+                              limit: float) -> float:
+    """Bandwidth omega_c of the low-pass F = omega_c / (s + omega_c) on the measured
+    sideslip's deviation from the feed-forward. Steering psi + w beta + (1 - w) (beta_ff +
+    F (beta - beta_ff)) keeps the zeros of r -> steered angle in the left half plane
+    (linearised: s^2 (1 - w m_u/m_v) + s (a + omega_c (1 - m_u/m_v)) + a omega_c) iff
+    omega_c < z = a / (m_u/m_v - 1), a = k_v / m_v: the zero at v = 0, its lowest value
+    (quadratic damping only raises a). omega_c = share * z, at most ``limit`` (also where
+    m_u <= m_v: no zero)."""
+    if m_u <= m_v:
+        return limit
+    return min(limit, share * k_v / m_v / (m_u / m_v - 1.0))
+
+
 def sideslip_weight(m_u: float, m_v: float, authority: float) -> float:
     """Weight w of the measured sideslip in the steered angle psi + w beta + (1 - w)
     beta_hat: w = min(1, (1 - kappa) m_v / m_u). With it the yaw rate's direct gain on

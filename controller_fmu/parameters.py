@@ -23,7 +23,7 @@ _SIGNED = {f"{name}{suffix}" for name in THETA_NAMES[4:] for suffix in ("_hat0",
 _SIGNED |= {"W"}
 _ZERO_ALLOWED = {"mu", "kappa", "alpha_u_min", "k_u", "k_uu", "k_v", "k_vv", "k_r", "k_rr",
                  "k_w", "k_ww", "x_eb_scale", "speed_scale", "los_distance_min",
-                 "alos_gain", *DERIVED}
+                 "alos_gain", "crab_filter_share", *DERIVED}
 
 
 def _theta_fields(cls):
@@ -86,6 +86,8 @@ class ARCParameters:
     course_authority: float = 0.15  # kappa: least direct gain of r on the steered angle
     alos_gain: float = 0.02  # 1/(m s), gamma of the ALOS crab-angle integral
     crab_max: float = 1.0  # rad, bound of the crab angle and of its ALOS integral
+    crab_filter_share: float = 0.3  # sideslip low-pass bandwidth / course zero z
+    crab_filter_max: float = 1.0  # rad/s, its bandwidth where there is no zero
     # -- the vehicle's nominal model (same names as the plant) --
     m_u: float = 215.0  # kg
     m_v: float = 265.0  # kg
@@ -131,6 +133,9 @@ class ARCParameters:
         if self.course_authority > 1.0:
             raise ParameterError(f"parameter course_authority = {self.course_authority} must "
                                  "be at most 1 (1: steer the heading alone)")
+        if self.crab_filter_share >= 1.0:
+            raise ParameterError(f"parameter crab_filter_share = {self.crab_filter_share} "
+                                 "must be below 1 (at 1 the filter reaches the course zero)")
         if self.crab_max >= 1.5:
             raise ParameterError(f"parameter crab_max = {self.crab_max} must be below 1.5 rad")
         if pending(self):  # checked once derived (controller_fmu.design.derive)
@@ -209,6 +214,9 @@ DESCRIPTIONS = {
     "course_authority": "least direct gain of the yaw rate on the steered angle [1]",
     "alos_gain": "gain of the ALOS crab-angle integral [1/m/s]",
     "crab_max": "bound of the crab angle and of its ALOS integral [rad]",
+    "crab_filter_share": "bandwidth of the sideslip low-pass as a share of the course "
+                         "zero a / (m_u / m_v - 1) [1]",
+    "crab_filter_max": "bandwidth of the sideslip low-pass without such a zero [rad/s]",
     "m_u": "nominal surge mass, with added mass [kg]",
     "m_v": "nominal sway mass, with added mass [kg]",
     "m_r": "nominal yaw inertia, with added inertia [kg m2]",

@@ -8,10 +8,12 @@ import numpy as np
 import pytest
 
 from auv_fmi.sweep_report import (
+    binned_table,
     plot_sweep,
     rank_correlation,
     read_runs,
     summary_tables,
+    worse_runs,
     write_runs,
 )
 
@@ -64,3 +66,24 @@ def test_plot_is_written(tmp_path):
     rows = rows_of("a.ssd", [0.01, 0.03, 0.005]) + rows_of("b.ssd", [0.5, 0.2])
     path = plot_sweep(rows, tmp_path / "sweep.png")
     assert path.stat().st_size > 20_000
+
+
+def test_binned_table_splits_runs_by_a_value_of_the_row():
+    # m_u = 100, 110, 120, 130 (runs 0-3), and one failed run with m_u = -1
+    rows = rows_of("s/a.ssd", [0.01, 0.03, 0.005, 0.04], failed=1)
+    rows += rows_of("s/b.ssd", [0.05, 0.06, 0.07, 0.08])
+    text = binned_table(rows, lambda r: r["plant.m_u"], [105.0, 125.0], "m_u")
+    lines = text.splitlines()
+    assert lines[0] == ("| m_u | runs | a below 0.02 m | a median [m] | a worst [m] | "
+                        "b below 0.02 m | b median [m] | b worst [m] |")
+    assert lines[2] == "| < 105 | 1 | 1 of 2 | 0.0100 | 0.0100 | 0 of 1 | 0.0500 | 0.0500 |"
+    assert lines[3] == ("| 105 to 125 | 2 | 1 of 2 | 0.0175 | 0.0300 | 0 of 2 | 0.0650 | "
+                        "0.0700 |")
+    assert lines[4] == "| >= 125 | 1 | 0 of 1 | 0.0400 | 0.0400 | 0 of 1 | 0.0800 | 0.0800 |"
+
+
+def test_worse_runs_compares_the_same_parameter_sets():
+    ours = rows_of("ours.ssd", [0.01, 0.09, 0.02], failed=1)
+    theirs = rows_of("theirs.ssd", [0.05, 0.08, 0.02, 0.3])
+    assert worse_runs(ours + theirs, "ours.ssd", "theirs.ssd") == [1, 2, 3]
+    assert worse_runs(ours + theirs, "theirs.ssd", "ours.ssd") == [0, 2]  # a tie is not better

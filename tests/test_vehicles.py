@@ -8,6 +8,7 @@ import math
 from dataclasses import asdict, replace
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from auv_fmi.ablation import vehicle_scenario
@@ -23,7 +24,13 @@ from auv_fmi.vehicles import (
     write_parameter_set,
 )
 from controller_fmu import ARCController, ARCParameters
-from controller_fmu.crab import crab_angle, sideslip_weight, steady_sway, sway_force
+from controller_fmu.crab import (
+    crab_angle,
+    sideslip_filter_bandwidth,
+    sideslip_weight,
+    steady_sway,
+    sway_force,
+)
 from controller_fmu.design import DERIVED, PER_MASS, derive, pending
 from controller_fmu.parameters import description
 from fmu_common.validate import ParameterError
@@ -79,6 +86,7 @@ def test_an_explicit_value_wins_and_the_rest_is_still_derived():
     ({"course_authority": math.nan}, "course_authority"),
     ({"course_authority": 1.5}, "course_authority = 1.5 must be at most 1"),
     ({"crab_max": 2.0}, "crab_max = 2.0 must be below 1.5 rad"),
+    ({"crab_filter_share": 1.0}, "crab_filter_share = 1.0 must be below 1"),
 ])
 def test_impossible_vehicle_values_name_the_parameter(values, words):
     with pytest.raises(ParameterError) as error:
@@ -129,6 +137,27 @@ def test_the_steered_angle_keeps_its_authority(ratio):
     assert 1.0 - w * ratio >= kappa - 1e-12  # direct gain of r on psi + w beta
     if ratio <= 1.0 - kappa:
         assert w == 1.0  # the paper's course psi + beta: nothing changes for such vehicles
+
+
+@pytest.mark.parametrize("ratio", [0.9, 1.0, 1.1, 1.3, 1.5, 2.5])
+def test_the_sideslip_low_pass_keeps_the_zeros_stable(ratio):
+    """The zeros of r -> psi + w beta + (1 - w)(beta_ff + F (beta - beta_ff)), linearised:
+    roots of s^2 (1 - w rho) + s (a + omega_c (1 - rho)) + a omega_c (docs/controller.md)."""
+    m_v, k_v = 230.0, 100.0
+    m_u, a = ratio * m_v, k_v / m_v
+    w = sideslip_weight(m_u, m_v, 0.15)
+    omega = sideslip_filter_bandwidth(m_u, m_v, k_v, 0.3, 1.0)
+    if ratio <= 1.0:
+        assert omega == 1.0  # no zero to respect: the limit
+    else:
+        assert omega == pytest.approx(min(1.0, 0.3 * a / (ratio - 1.0)))
+    zeros = np.roots([1.0 - w * ratio, a + omega * (1.0 - ratio), a * omega])
+    assert (zeros.real < 0.0).all(), zeros
+    # at the zero's own frequency the filter would put a zero on the imaginary axis
+    if ratio > 1.0:
+        z = a / (ratio - 1.0)
+        edge = np.roots([1.0 - w * ratio, a + 1.01 * z * (1.0 - ratio), a * 1.01 * z])
+        assert (edge.real > 0.0).any()
 
 
 def test_the_paper_course_law_fails_where_the_crab_compensation_works():
