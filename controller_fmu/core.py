@@ -189,11 +189,10 @@ class ARCController:
         )
 
     def _crab(self, state, ref, dt: float, first: bool) -> tuple[float, float]:
-        """beta_hat = feed-forward + ALOS integral, and its rate (controller_fmu.crab).
-
-        The feed-forward is the steady crab angle of the sway equation (3) along the
-        reference, for the sway force that a disturbance observer sees: the same filtered
-        regression signals as (24)-(27), with the estimated masses."""
+        """beta_hat and its rate (controller_fmu.crab): the steady crab angle of the sway
+        equation (3) along the reference, for the sway force a disturbance observer sees
+        (the filtered regression signals of (24)-(27) and the estimated masses), plus the
+        low-passed deviation of the measured sideslip from it, plus the ALOS integral."""
         if not self.p.crab_compensation:
             return 0.0, 0.0
         p, th, lin_f = self.p, self.rls.theta, self.regression_filter.linear

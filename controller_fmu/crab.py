@@ -1,18 +1,17 @@
-"""The crab angle the heading must hold so that the course follows the path: a
-feed-forward from the sway model and an adaptive line-of-sight (ALOS) correction.
+"""The crab angle beta_hat that the heading must hold so that the course follows the path,
+and the weight w of the measured sideslip in the steered angle psi + w beta + (1 - w)
+beta_hat (docs/controller.md, "Course strategy for any vehicle").
 
-Why (COURSE-CONTROL.md): from the yaw rate r to the course chi = psi + beta the vehicle's
-transfer function ((1 - m_u/m_v) s + a) / (s (s + a)), a = d_v / m_v, has a zero in the
-right half plane when m_u > m_v. The paper steers chi through r, which inverts that zero;
-steering the heading psi (which r drives with gain 1 for any masses) to chi_d - beta_hat
-does not. beta_hat is the crab angle: the sideslip that the sway equation (3),
-
-    m_v vdot = -m_u u r - d_v v + f_v,        f_v = -sigma_u sin psi + sigma_v cos psi,
-
-settles to along the reference (vdot = 0, u and r the reference's speed and turn rate,
-f_v the sway force of the disturbances as an observer sees it), plus an ALOS integral of
-the cross-track error for what the model misses (Fossen 2023, IEEE TCST 31(6)). Plain
-floats; every function is pure.
+Why (the paper's shared note COURSE-CONTROL.md): from the yaw rate r to the course
+chi = psi + beta the transfer function ((1 - m_u/m_v) s + a) / (s (s + a)), a = d_v / m_v,
+has a zero in the right half plane when m_u > m_v. The paper steers chi through r, which
+inverts that zero; steering the heading (which r drives with gain 1 for any masses) to
+chi_d - beta_hat does not. beta_hat is the sideslip that the sway equation (3),
+m_v vdot = -m_u u r - d_v v + f_v, settles to along the reference (u and r the reference's
+speed and turn rate, f_v the disturbances' sway force as an observer sees it), plus a
+low-pass of the measured sideslip's deviation from it below the zero, plus an adaptive
+line-of-sight (ALOS) integral of the cross-track error (Fossen 2023, IEEE TCST 31(6)).
+Plain floats; every function is pure.
 """
 
 from __future__ import annotations

@@ -87,7 +87,7 @@ class ARCParameters:
     alos_gain: float = 0.02  # 1/(m s), gamma of the ALOS crab-angle integral
     crab_max: float = 1.0  # rad, bound of the crab angle and of its ALOS integral
     crab_filter_share: float = 0.3  # sideslip low-pass bandwidth / course zero z
-    crab_filter_max: float = 1.0  # rad/s, its bandwidth where there is no zero
+    crab_filter_max: float = 0.5  # rad/s, its bandwidth where there is no zero
     # -- the vehicle's nominal model (same names as the plant) --
     m_u: float = 215.0  # kg
     m_v: float = 265.0  # kg

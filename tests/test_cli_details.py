@@ -163,8 +163,8 @@ def test_readme_says_what_the_bluerov2_example_gives(paper_ssd, tmp_path):
     assert done.returncode == 0, done.stderr
     printed = re.search(r"max (\d+\.\d+) m, RMS (\d+\.\d+) m", done.stdout).group(0)
     readme = " ".join((ROOT / "README.md").read_text().split())
-    assert "systems/bluerov2.ssv`; **it does not track**" in readme
-    assert printed in readme
+    assert "--parameters systems/bluerov2.ssv` (the plant" in readme
+    assert f"it printed `{printed}`" in readme
 
 
 def test_info_lists_variables_and_names_a_missing_file(fmu_dir, tmp_path):

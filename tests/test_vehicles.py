@@ -146,11 +146,11 @@ def test_the_sideslip_low_pass_keeps_the_zeros_stable(ratio):
     m_v, k_v = 230.0, 100.0
     m_u, a = ratio * m_v, k_v / m_v
     w = sideslip_weight(m_u, m_v, 0.15)
-    omega = sideslip_filter_bandwidth(m_u, m_v, k_v, 0.3, 1.0)
+    omega = sideslip_filter_bandwidth(m_u, m_v, k_v, 0.3, 0.5)
     if ratio <= 1.0:
-        assert omega == 1.0  # no zero to respect: the limit
+        assert omega == 0.5  # no zero to respect: the limit
     else:
-        assert omega == pytest.approx(min(1.0, 0.3 * a / (ratio - 1.0)))
+        assert omega == pytest.approx(min(0.5, 0.3 * a / (ratio - 1.0)))
     zeros = np.roots([1.0 - w * ratio, a + omega * (1.0 - ratio), a * omega])
     assert (zeros.real < 0.0).all(), zeros
     # at the zero's own frequency the filter would put a zero on the imaginary axis
