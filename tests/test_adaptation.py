@@ -57,10 +57,12 @@ def test_rls_identifies_only_w_plus_sigma_w_when_their_columns_coincide():
         np.testing.assert_array_equal(phi[4], phi[8])
         rls.update(phi, phi.T @ true, 0.01)
     W, s_w = rls.theta[4], rls.theta[8]
+    W0, s_w0 = P.W_hat0, P.sigma_w_hat0  # -5 (the nominal W) and 0
     assert abs((W + s_w) - 3.0) < 1e-3
-    # Gamma0 is equal for both and both start at 0, so the sum is split equally (1.5 and
-    # 1.5), not into the truth (-5, 8): only the sum is identifiable
-    assert abs(W - s_w) < 1e-4 and abs(W - true[4]) > 6.0
+    # Gamma0 is equal for both, so the correction of the sum (3 - (W0 + s_w0) = 8) is split
+    # equally between them (4 and 4), not all into sigma_w as the truth (-5, 8) would need:
+    # only the sum is identifiable
+    assert abs((W - W0) - (s_w - s_w0)) < 1e-4 and abs(s_w - true[8]) > 3.0
     others = [i for i in range(9) if i not in (4, 8)]
     np.testing.assert_allclose(rls.theta[others], true[others], atol=1e-3 * 265)
 

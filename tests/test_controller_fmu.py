@@ -25,7 +25,7 @@ def test_ports_are_the_documented_ones(open_fmu):
 
 @pytest.mark.parametrize(("values", "words"), [
     ({"m_u_min": 400.0}, "parameter m_u_min = 400.0 is above m_u_max = 322.5"),
-    ({"k_rs1": 0.0}, "parameter k_rs1 = 0.0 must be > 0"),
+    ({"k_rs1": -1.0}, "parameter k_rs1 = -1.0 must be"),
     ({"tau_f": -0.2}, "parameter tau_f = -0.2 must be > 0"),
     ({"kappa": math.nan}, "parameter kappa = nan is not finite"),
     ({"W_hat0": 30.0}, "parameter W_hat0 = 30.0 is outside [W_min, W_max]"),

@@ -226,4 +226,4 @@ def test_a_vehicle_with_only_its_values_set_tracks_in_co_simulation(name, paper_
     info = json.loads((tmp_path / "o" / "run.json").read_text())
     vehicle, _ = VEHICLES[name]
     assert info["parameters"]["controller.m_v"] == vehicle.m_v
-    assert "controller.k_us1" not in info["parameters"]  # derived, not set
+    assert info["parameters"]["controller.k_us1"] == 0.0  # left at 0: derived
