@@ -42,19 +42,19 @@ CASES: dict[str, Scenario] = {
 #: The vehicles table of the README: every vehicle with only its values and limits set.
 VEHICLE_CASES: dict[str, Scenario] = {name: vehicle_scenario(name) for name in VEHICLES}
 
+TABLES = {"cases": CASES, "vehicles": VEHICLE_CASES}
+
 
 def _run(case: tuple[str, str]) -> tuple[str, dict[str, float]]:
     table, name = case
-    return name, tracking_metrics(simulate({"cases": CASES, "vehicles": VEHICLE_CASES}[table][
-        name]))
+    return name, tracking_metrics(simulate(TABLES[table][name]))
 
 
 def run_all(workers: int = 2, table: str = "cases") -> dict[str, dict[str, float]]:
-    """Metrics of every case of ``table`` ("cases": CASES, "vehicles": VEHICLE_CASES), in
+    """Metrics of every case of ``table`` (a key of TABLES: "cases" or "vehicles"), in
     its order."""
-    names = CASES if table == "cases" else VEHICLE_CASES
     with ProcessPoolExecutor(max_workers=workers) as pool:
-        return dict(pool.map(_run, [(table, name) for name in names]))
+        return dict(pool.map(_run, [(table, name) for name in TABLES[table]]))
 
 
 def table(results: dict[str, dict[str, float]]) -> str:

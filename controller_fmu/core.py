@@ -188,11 +188,13 @@ class ARCController:
             e_c=e_c,
         )
 
-    def _crab(self, state, ref, dt: float, first: bool) -> tuple[float, float]:
+    def _crab(self, state, ref, beta: float, dt: float, first: bool
+              ) -> tuple[float, float]:
         """beta_hat and its rate (controller_fmu.crab): the steady crab angle of the sway
         equation (3) along the reference, for the sway force a disturbance observer sees
         (the filtered regression signals of (24)-(27) and the estimated masses), plus the
-        low-passed deviation of the measured sideslip from it, plus the ALOS integral."""
+        low-passed deviation of the measured sideslip ``beta`` from it, plus the ALOS
+        integral."""
         if not self.p.crab_compensation:
             return 0.0, 0.0
         p, th, lin_f = self.p, self.rls.theta, self.regression_filter.linear
@@ -205,7 +207,7 @@ class ARCController:
         # the measured sideslip's deviation from it, low-passed below the course zero
         omega = sideslip_filter_bandwidth(th[0], th[1], p.k_v, p.crab_filter_share,
                                           p.crab_filter_max)
-        deviation = sideslip(state[4], state[5], p.speed_scale) - beta_ff
+        deviation = beta - beta_ff
         if not first:
             self.beta_lp += (1.0 - math.exp(-omega * dt)) * (deviation - self.beta_lp)
         beta_ff += self.beta_lp
@@ -257,7 +259,7 @@ class ARCController:
         if p.crab_compensation:  # w from the current mass estimates
             self.weight = sideslip_weight(self.rls.theta[0], self.rls.theta[1],
                                           p.course_authority)
-        crab = self._crab(state, ref, dt, first)
+        crab = self._crab(state, ref, beta_now, dt, first)
         obj = self.objectives(state, ref, betadot, crab, self.weight)
         if p.crab_compensation:  # ALOS: integrate in the tracking stage only
             self.beta_i_rate = (1.0 - obj.stage) * alos_rate(obj.e_c, p.lookahead,
