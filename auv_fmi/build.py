@@ -76,12 +76,15 @@ STATE_OPTIONS = ("--handle-state", "--serialize-state")
 #: FMUs written in C against the FMI headers that fmpy ships: folder with
 #: modelDescription.xml and sources/ (FMI 3.0: with sources/buildDescription.xml),
 #: compiled with fmpy.build.build_platform_binary when a compiler is present.
-C_FMUS = {"AUVPlantC": ROOT / "plant_fmu" / "c", "AUVPlantC3": ROOT / "plant_fmu" / "c3"}
+C_FMUS = {"AUVPlantC": ROOT / "plant_fmu" / "c", "AUVPlantC3": ROOT / "plant_fmu" / "c3",
+          "ARCControllerC": ROOT / "controller_fmu" / "c",
+          "HelixReferenceC": ROOT / "reference_fmu" / "c"}
 
 #: Headers shared by several C FMUs, copied into sources/ before building (and shipped
 #: there, as the sources of the FMU).
 C_SHARED = (ROOT / "plant_fmu" / "c" / "sources" / "auvplant_model.h",
-            COMMON / "fmi2_unsupported.h", COMMON / "fmi3_unsupported.h")
+            COMMON / "fmi2_unsupported.h", COMMON / "fmi3_unsupported.h",
+            COMMON / "fmi2_cosim.h", COMMON / "pyrepr.h")
 
 
 def fmi_version(source: Path) -> str:

@@ -35,6 +35,7 @@ from controller_fmu.guidance import (
     wrap,
 )
 from controller_fmu.parameters import THETA_NAMES, ARCParameters
+from fmu_common.validate import InputError
 
 STATE_INPUTS = ("x", "y", "z", "psi", "u", "v", "r", "w")
 REFERENCE_INPUTS = ("x_d", "y_d", "z_d", "dx_d", "dy_d", "dz_d", "ddx_d", "ddy_d", "ddz_d",
@@ -247,6 +248,9 @@ class ARCController:
     def step(self, t: float, h: float, state, ref) -> dict[str, float]:
         """Process the sample at time t; return the outputs, thrust held over [t, t + h]."""
         p = self.p
+        if self.time is not None and not t > self.time:
+            raise InputError(f"the sample at t = {t:.6g} s is not after the previous one at "
+                             f"t = {self.time:.6g} s")
         dt = t - self.time if self.time is not None else 0.0
         _, _, _, psi, u, v, r, w = state
         damping = p.damping(u, v, r, w)

@@ -59,5 +59,5 @@ def test_c_plant_rejects_invalid_parameter_and_input(paper_ssd):
     cplant = paper_ssd.with_name("paper_cplant.ssd")
     shutil.copy(Path(__file__).resolve().parent.parent / "systems" / "paper_cplant.ssd", cplant)
     with pytest.raises(SimulationError, match=r"component plant: fmi2ExitInitializationMode "
-                                              r"failed .*parameter m_u = -1 must be > 0"):
+                                              r"failed .*parameter m_u = -1\.0 must be > 0"):
         simulate(cplant, stop_time=1.0, parameters={"plant.m_u": -1.0})

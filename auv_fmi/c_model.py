@@ -1,0 +1,194 @@
+"""The interface of a C FMU that mirrors a pythonfmu one: modelDescription.xml and a C
+header of its variables, both written from the pythonfmu slave class itself, so that the
+C FMU has the same variables (names, value references, causality, variability, initial,
+start values, descriptions, units) as the Python one by construction.
+
+The written files are committed (controller_fmu/c, reference_fmu/c), so that the C
+sources read on their own; ``python -m auv_fmi.c_model`` rewrites them and
+tests/test_native_controller.py keeps them equal to what this module writes.
+"""
+
+from __future__ import annotations
+
+import importlib
+import uuid
+import xml.etree.ElementTree as ElementTree
+from dataclasses import dataclass
+from pathlib import Path
+
+from lxml import etree
+from pythonfmu import Boolean
+
+from auv_fmi.units import add_units
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+@dataclass(frozen=True)
+class CModel:
+    """A C FMU mirroring the pythonfmu slave ``slave`` ("module:Class")."""
+
+    identifier: str
+    slave: str
+    folder: Path  # holds modelDescription.xml and sources/
+    header: str  # the variables header in sources/
+    sources: tuple[str, ...]  # the C files to compile
+    description: str
+
+    def instance(self):
+        module, name = self.slave.split(":")
+        return getattr(importlib.import_module(module), name)(instance_name="c_model")
+
+
+#: Per variable kind of parameter check (controller_fmu.parameters): the generated header
+#: gives the C code the same classification as the Python core.
+CHECKS = {"signed": "CHECK_FINITE", "zero": "CHECK_NONNEGATIVE", "positive": "CHECK_POSITIVE"}
+
+MODELS = {
+    "ARCControllerC": CModel(
+        "ARCControllerC", "controller_fmu.slave_arccontroller:ARCController",
+        ROOT / "controller_fmu" / "c", "arccontroller_variables.h", ("arccontroller.c",),
+        "ARC + backstepping trajectory tracking for an underactuated 4-DOF AUV, in C "
+        "(same controller, ports and parameters as ARCController)"),
+    "HelixReferenceC": CModel(
+        "HelixReferenceC", "reference_fmu.slave_helixreference:HelixReference",
+        ROOT / "reference_fmu" / "c", "helixreference_variables.h", ("helixreference.c",),
+        "Helical reference trajectory and its first three derivatives, in C (same as "
+        "HelixReference)"),
+}
+
+
+def model_description(model: CModel) -> bytes:
+    """modelDescription.xml of the C FMU: pythonfmu's description of the slave with the
+    C FMU's identifier, a GUID that is a hash of its variables, its source files, no
+    Python needed, and the units (auv_fmi.units)."""
+    slave = model.instance()
+    root = slave.to_xml()
+    variables = ElementTree.tostring(root.find("ModelVariables"))
+    guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, model.identifier + variables.decode())) + "}"
+    root.set("modelName", model.identifier)
+    root.set("guid", guid)
+    root.set("generationTool", "C against the FMI 2.0 headers (interface: auv_fmi.c_model)")
+    root.set("description", model.description)
+    del root.attrib["generationDateAndTime"]
+    cosim = root.find("CoSimulation")
+    for name in ("needsExecutionTool", "canInterpolateInputs",
+                 "canBeInstantiatedOnlyOncePerProcess"):
+        cosim.attrib.pop(name, None)
+    cosim.set("modelIdentifier", model.identifier)
+    cosim.set("canGetAndSetFMUstate", "true")
+    cosim.set("canSerializeFMUstate", "true")
+    files = ElementTree.SubElement(cosim, "SourceFiles")
+    for source in model.sources:
+        ElementTree.SubElement(files, "File", name=source)
+    xml = ElementTree.tostring(root, encoding="UTF-8", xml_declaration=True)
+    pretty = etree.tostring(etree.fromstring(add_units(xml)), pretty_print=True,
+                            xml_declaration=True, encoding="UTF-8")
+    return pretty
+
+
+def _c_number(value: float) -> str:
+    text = repr(float(value))
+    return text if any(ch in text for ch in ".en") else text + ".0"
+
+
+def variables_header(model: CModel) -> str:
+    """The C header: value references as an enum (V_<name>), names, start values,
+    which are Boolean, the first input and output, the GUID, and for each parameter the
+    kind of check the Python core makes (controller only)."""
+    slave = model.instance()
+    variables = list(slave.vars.values())
+    causalities = [v.causality.name for v in variables]
+    first_input = causalities.index("input") if "input" in causalities else None
+    first_output = causalities.index("output")
+    guid = etree.fromstring(model_description(model)).get("guid")
+    starts = [getattr(slave, v.name) for v in variables]
+    lines = [
+        f"/* Variables of {model.identifier}, value reference = index: written by "
+        "auv_fmi.c_model from",
+        f" * {model.slave} (python -m auv_fmi.c_model); do not edit. */",
+        f"#ifndef {model.identifier.upper()}_VARIABLES_H",
+        f"#define {model.identifier.upper()}_VARIABLES_H",
+        "",
+        f'#define MODEL_NAME "{model.identifier}"',
+        f'#define MODEL_GUID "{guid}"',
+        "",
+        "enum {",
+        *(f"    V_{v.name}," for v in variables),
+        "    N_VARIABLES",
+        "};",
+    ]
+    if first_input is not None:
+        lines.append(f"#define FIRST_INPUT V_{variables[first_input].name}")
+    lines += [f"#define FIRST_OUTPUT V_{variables[first_output].name}", ""]
+    lines.append("static const char *const NAMES[N_VARIABLES] = {")
+    lines += [f'    "{v.name}",' for v in variables]
+    lines += ["};", "", "/* start values (Booleans: 1 true, 0 false) */",
+              "static const double STARTS[N_VARIABLES] = {"]
+    lines += [f"    {_c_number(float(s))}, /* {v.name} */" for v, s in zip(variables, starts)]
+    lines += ["};", "", "static const unsigned char IS_BOOLEAN[N_VARIABLES] = {"]
+    lines += [f"    {int(isinstance(v, Boolean))}, /* {v.name} */" for v in variables]
+    lines += ["};"]
+    checks = parameter_checks(model)
+    if checks:
+        lines += ["", "/* parameter checks of the Python core, in its order:",
+                  " * CHECK_FINITE any sign, CHECK_NONNEGATIVE >= 0 (0: derived or allowed),",
+                  " * CHECK_POSITIVE > 0, CHECK_NONE (Booleans) */",
+                  "enum { CHECK_NONE, CHECK_FINITE, CHECK_NONNEGATIVE, CHECK_POSITIVE };",
+                  "static const unsigned char CHECK[N_VARIABLES] = {"]
+        lines += [f"    {checks.get(v.name, 'CHECK_NONE')}, /* {v.name} */" for v in variables]
+        lines += ["};", "",
+                  "/* 1: derived from the vehicle when 0 (controller_fmu.design.DERIVED) */",
+                  "static const unsigned char DERIVABLE[N_VARIABLES] = {"]
+        derivable = set(derived_names())
+        lines += [f"    {int(v.name in derivable)}, /* {v.name} */" for v in variables]
+        lines += ["};"]
+    lines += ["", "#endif", ""]
+    return "\n".join(lines)
+
+
+def parameter_checks(model: CModel) -> dict[str, str]:
+    """name -> C check kind of every parameter of the controller (empty otherwise)."""
+    if model.identifier != "ARCControllerC":
+        return {}
+    from dataclasses import fields
+
+    from controller_fmu import parameters as p
+
+    kinds = {}
+    for f in fields(p.ARCParameters):
+        if f.name in p.BOOLEAN_NAMES:
+            continue
+        kind = ("signed" if f.name in p._SIGNED else "zero" if f.name in p._ZERO_ALLOWED
+                else "positive")
+        kinds[f.name] = CHECKS[kind]
+    return kinds
+
+
+def derived_names() -> tuple[str, ...]:
+    """The controller's parameters that are derived from the vehicle when 0."""
+    from controller_fmu.design import DERIVED
+
+    return DERIVED
+
+
+def files(model: CModel) -> dict[Path, str]:
+    """The files written for ``model``: path -> text."""
+    return {model.folder / "modelDescription.xml": model_description(model).decode(),
+            model.folder / "sources" / model.header: variables_header(model)}
+
+
+def write_all() -> list[Path]:
+    """Rewrite the interface files of every C model; return their paths."""
+    written = []
+    for model in MODELS.values():
+        for path, text in files(model).items():
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_text(text, encoding="utf-8")
+            written.append(path)
+    return written
+
+
+if __name__ == "__main__":
+    for path in write_all():
+        print(path.relative_to(ROOT))
