@@ -14,10 +14,21 @@ The Python API (docs/python.md):
 
 from auv_fmi.api import simulate, variables
 from auv_fmi.metrics import default_window, tracking_metrics
-from auv_fmi.plots import plot_all as plot_figures
 from auv_fmi.report import run_metrics, true_values
 
 __version__ = "0.1.0"
+
+
+
+def __getattr__(name: str):
+    """plot_figures on first use: matplotlib takes half a second to import, which every
+    command line call would otherwise pay."""
+    if name == "plot_figures":
+        from auv_fmi.plots import plot_all
+
+        return plot_all
+    raise AttributeError(f"module 'auv_fmi' has no attribute {name!r}")
+
 
 __all__ = ["__version__", "default_window", "plot_figures", "run_metrics", "simulate",
            "tracking_metrics", "true_values", "variables"]

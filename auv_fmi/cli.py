@@ -95,7 +95,7 @@ def _run(args: argparse.Namespace) -> int:
                            output_interval=args.output_interval,
                            **({"component_steps": dict(args.component_step)}
                               if args.component_step else {}),
-                           results_file=out / "results.csv", keep=False,
+                           results_file=out / "results.csv", keep=True,
                            progress=bar if bar.enabled else None)
     except Interrupted as error:
         bar.close()
@@ -133,7 +133,8 @@ def _run(args: argparse.Namespace) -> int:
         print(f"component {ended['component']} ended the simulation itself at t = "
               f"{ended['time']:g} s (fmi2Terminated); the results stop there")
     if all(name in ["time", *results.names] for name in AUV_COLUMNS):
-        return _report(out, args.window)
+        # the rows in memory are the file's (written with repr): no need to read it back
+        return _report(out, args.window, (results, info.get("parameters", {})))
     return 0
 
 
@@ -154,11 +155,14 @@ def _load(out: Path):
     return results, info.get("parameters", {})
 
 
-def _report(out: Path, window: tuple[float, float | None] | None = None) -> int:
+def _report(out: Path, window: tuple[float, float | None] | None = None,
+            run: tuple | None = None) -> int:
+    """Metrics of the run in ``out``, from ``run`` = (results, parameter values) when
+    given, else from its results.csv and run.json."""
     from auv_fmi.report import run_metrics, summary, write_metrics
 
     try:
-        results, parameters = _load(out)
+        results, parameters = run if run is not None else _load(out)
         metrics = run_metrics(results, parameters, window)
     except (FileNotFoundError, KeyError, ValueError) as error:
         return _fail("report", error, 2)

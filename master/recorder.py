@@ -11,12 +11,19 @@ quoted hexadecimal.
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Iterator, Mapping
 from pathlib import Path
 
 import numpy as np
 
+from master.csv_stream import CsvStream
+
 FLUSH_ROWS = 200
+#: From this many expected rows on, a file of Real columns is written by a child process
+#: (master.csv_stream), in parallel with the run.
+STREAM_ROWS = 2000
+FLOAT64 = ("Real", "Float64")
 #: Rows allocated at first; the table doubles when it is full, so a long run (or a huge
 #: stop time) never allocates its whole length up front.
 FIRST_ROWS = 1 << 16
@@ -86,13 +93,27 @@ class Recorder:
         #: Boolean columns, written as 1/0 (an FMI 3.0 Boolean is read as True/False)
         self._booleans = [i for i, kind in enumerate(kinds) if kind == "Boolean"]
         self._file = None
+        self._stream: CsvStream | None = None
         self._lines: list[str] = []
         if path is not None:
             path.parent.mkdir(parents=True, exist_ok=True)
             self._file = path.open("w", encoding="utf-8", newline="\n")
             self._file.write(",".join(_quote(n) for n in ["time", *names]) + "\n")
+            if rows >= STREAM_ROWS and sys.executable and all(k in FLOAT64 for k in kinds):
+                self._file.close()
+                self._file = None
+                self._stream = CsvStream(path, len(names) + 1)
 
     def record(self, time: float, values: list) -> None:
+        if self._stream is not None and self.table is None:  # the fast path: floats only
+            block = self._stream.block
+            block.append(time)
+            block.extend(values)
+            if len(block) >= self._stream_values:
+                self._stream.send()
+            self.count += 1
+            self.last_time = time
+            return
         if self._strings or self._binaries:
             values = list(values)
             for i in self._strings:
@@ -105,7 +126,13 @@ class Recorder:
                 grown[: self.count] = self.table
                 self.table = grown
             self.table[self.count] = (time, *values)
-        if self._file is not None:
+        if self._stream is not None:
+            block = self._stream.block
+            block.append(time)
+            block.extend(values)
+            if len(block) >= self._stream_values:
+                self._stream.send()
+        elif self._file is not None:
             if self._strings or self._binaries or self._booleans:
                 cells = [repr(time), *map(repr, values)]
                 for i in self._booleans:
@@ -122,17 +149,27 @@ class Recorder:
         self.count += 1
         self.last_time = time
 
+    @property
+    def _stream_values(self) -> int:
+        return FLUSH_ROWS * (len(self.names) + 1)
+
     def flush(self) -> None:
+        if self._stream is not None:
+            self._stream.send()
         if self._file is not None and self._lines:
             self._file.write("\n".join(self._lines) + "\n")
             self._file.flush()
             self._lines.clear()
 
     def close(self) -> None:
+        """Write every row still buffered and close the file (waiting for the writer)."""
         self.flush()
         if self._file is not None:
             self._file.close()
             self._file = None
+        if self._stream is not None:
+            stream, self._stream = self._stream, None
+            stream.close()
 
     def results(self, info: dict | None = None) -> Results:
         table = None if self.table is None else self.table[: self.count]

@@ -35,6 +35,22 @@ def _column_name(header: str) -> str:
     return name
 
 
+def _numeric_rows(lines, columns: int) -> np.ndarray | None:
+    """The rest of ``lines`` as a (rows, columns) float64 array if every value is a
+    number (numpy parses repr() exactly); None otherwise (strings, ragged rows, no rows),
+    which the csv module then reads with its own messages."""
+    import warnings
+
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")  # "input contained no data"
+            table = np.loadtxt(lines, delimiter=",", ndmin=2, dtype=np.float64,
+                               comments=None)
+    except (ValueError, UserWarning):
+        return None
+    return table if table.shape[1] == columns else None
+
+
 def read_csv(path: Path) -> dict[str, np.ndarray]:
     """Read a results file written by :func:`write_csv`, by the master or by ecos: a
     float64 array per numeric column, an array of str per String (quoted) column."""
@@ -44,11 +60,16 @@ def read_csv(path: Path) -> dict[str, np.ndarray]:
         header = next(csv.reader(f), None)
         if not header:
             raise ValueError(f"{path}: no header line")
+        names = [_column_name(name) for name in header]
+        numbers = _numeric_rows(f, len(names))
+        if numbers is not None:  # the common case, parsed in C
+            return {name: numbers[:, i].copy() for i, name in enumerate(names)}
+        f.seek(0)
+        next(csv.reader(f))
         try:
             rows = list(csv.reader(f, quoting=csv.QUOTE_NONNUMERIC))
         except (ValueError, csv.Error) as error:  # an unquoted value that is no number
             raise ValueError(f"{path}: not a results file: {error}") from None
-    names = [_column_name(name) for name in header]
     for number, row in enumerate(rows, start=2):
         if len(row) != len(names):
             raise ValueError(f"{path}, line {number}: {len(row)} values for {len(names)} "

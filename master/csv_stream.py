@@ -1,0 +1,90 @@
+"""Results rows written to CSV by a child process, so that the run's process does not
+spend its time turning floats into text (about half a microsecond a value with repr, as
+much as a whole step of three C FMUs costs).
+
+The parent (:class:`CsvStream`) sends blocks of float64 rows through a pipe; the child
+(this file run as a script, standard library only) writes each row as ``repr`` of each
+value, so the file is byte for byte what the in-process writer gives. On a run that
+fails, the parent still sends what it has and waits for the child, so no row is lost;
+if the parent dies, the child writes every block it received and ends at end of file.
+Only tables of Real (float64) columns go this way; others stay in process.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import tempfile
+from array import array
+from pathlib import Path
+
+HEADER = 8  # bytes: the number of values in the block that follows (little endian)
+
+
+class CsvStreamError(OSError):
+    """The child writing the results file failed."""
+
+
+class CsvStream:
+    """Append rows of ``columns`` floats to ``path`` (its header already written)."""
+
+    def __init__(self, path: Path, columns: int):
+        self.path, self.columns = path, columns
+        self._errors = tempfile.TemporaryFile()
+        # its own session: a Ctrl-C for the run must not stop the writer; it ends when the
+        # parent closes the pipe
+        self._child = subprocess.Popen(
+            [sys.executable, "-I", "-S", __file__, str(path), str(columns)],
+            stdin=subprocess.PIPE, stdout=subprocess.DEVNULL, stderr=self._errors,
+            start_new_session=True)
+        self.block = array("d")
+
+    def send(self) -> None:
+        """Send the rows in :attr:`block` to the child."""
+        if not self.block:
+            return
+        try:
+            self._child.stdin.write(len(self.block).to_bytes(HEADER, "little"))
+            self._child.stdin.write(self.block.tobytes())
+        except (BrokenPipeError, OSError):
+            self._fail()
+        del self.block[:]
+
+    def close(self) -> None:
+        """Send the last rows, wait until the child has written them all."""
+        try:
+            self.send()
+        finally:
+            try:
+                self._child.stdin.close()
+            except OSError:
+                pass
+            code = self._child.wait()
+            if code != 0:
+                self._fail()
+            self._errors.close()
+
+    def _fail(self) -> None:
+        self._child.wait()
+        self._errors.seek(0)
+        said = self._errors.read().decode(errors="replace").strip().splitlines()
+        raise CsvStreamError(f"{self.path}: the results writer failed"
+                             + (f": {said[-1]}" if said else f" (exit {self._child.returncode})"))
+
+
+def _main(path: str, columns: int) -> None:
+    source = sys.stdin.buffer
+    with open(path, "a", encoding="utf-8", newline="\n") as out:
+        while True:
+            head = source.read(HEADER)
+            if len(head) < HEADER:
+                return
+            values = array("d")
+            values.frombytes(source.read(8 * int.from_bytes(head, "little")))
+            out.write("".join(",".join(map(repr, values[i: i + columns])) + "\n"
+                              for i in range(0, len(values), columns)))
+            out.flush()
+
+
+if __name__ == "__main__":
+    _main(sys.argv[1], int(sys.argv[2]))
