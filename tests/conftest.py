@@ -45,7 +45,8 @@ def paper_ssd(fmu_dir, tmp_path_factory) -> Path:
     folder = tmp_path_factory.mktemp("paper")
     (folder / "systems").mkdir()
     shutil.copytree(fmu_dir, folder / "fmus")
-    for name in ("paper.ssd", "bluerov2.ssv", "remus100.ssv"):
+    for name in ("paper.ssd", "paper_cplant.ssd", "paper_native.ssd", "bluerov2.ssv",
+                 "remus100.ssv"):
         shutil.copy(ROOT / "systems" / name, folder / "systems" / name)
     return folder / "systems" / "paper.ssd"
 

@@ -16,10 +16,11 @@ from master.ssp import read_system
 from master.validation import check_system
 
 
-@pytest.fixture
-def paper_simulation(paper_ssd):
+@pytest.fixture(params=["paper.ssd", "paper_native.ssd"])
+def paper_simulation(paper_ssd, request):
+    """The paper system, with the pythonfmu FMUs and with the C ones."""
     with tempfile.TemporaryDirectory() as folder:
-        system = read_system(paper_ssd, Path(folder))
+        system = read_system(paper_ssd.with_name(request.param), Path(folder))
         checked = check_system(system)
         settings = make_settings(system, None, 200.0, None, "gauss-seidel", None)
         endpoints = default_record(checked)
@@ -37,9 +38,10 @@ def run_to_200(simulation, columns) -> np.ndarray:
     return structured_to_unstructured(recorder.results().table)  # every column is Real
 
 
-def test_every_fmu_advertises_state_handling(paper_ssd):
+@pytest.mark.parametrize("system", ["paper.ssd", "paper_native.ssd"])
+def test_every_fmu_advertises_state_handling(paper_ssd, system):
     with tempfile.TemporaryDirectory() as folder:
-        checked = check_system(read_system(paper_ssd, Path(folder)))
+        checked = check_system(read_system(paper_ssd.with_name(system), Path(folder)))
     for description in checked.descriptions.values():
         assert description.coSimulation.canGetAndSetFMUstate
         assert description.coSimulation.canSerializeFMUstate
