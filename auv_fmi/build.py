@@ -251,6 +251,20 @@ def have_c_toolchain() -> bool:
     return shutil.which("cmake") is not None and (shutil.which("cc") or shutil.which("gcc"))
 
 
+def _shared_headers(sources: Path) -> list[Path]:
+    """The headers of C_SHARED that the files in ``sources`` include, directly or through
+    one another, and that are not there already."""
+    wanted: list[Path] = []
+    texts = [p.read_text(encoding="utf-8") for p in sources.iterdir() if p.is_file()]
+    while True:
+        found = [h for h in C_SHARED if h not in wanted and not (sources / h.name).exists()
+                 and any(f'"{h.name}"' in text for text in texts)]
+        if not found:
+            return wanted
+        wanted += found
+        texts += [h.read_text(encoding="utf-8") for h in found]
+
+
 def build_c_fmu(identifier: str, source: Path, out: Path) -> Path:
     """Compile the C FMU in ``source`` (modelDescription.xml, sources/) into
     ``out/<identifier>.fmu`` with fmpy's CMake project, linking libm."""
@@ -259,9 +273,8 @@ def build_c_fmu(identifier: str, source: Path, out: Path) -> Path:
     with tempfile.TemporaryDirectory(prefix=f"auv_fmi_{identifier}_") as workdir:
         unzipped = Path(workdir) / "fmu"
         shutil.copytree(source, unzipped)
-        for header in C_SHARED:
-            if not (unzipped / "sources" / header.name).exists():
-                shutil.copy(header, unzipped / "sources" / header.name)
+        for header in _shared_headers(unzipped / "sources"):
+            shutil.copy(header, unzipped / "sources" / header.name)
         build = Path(workdir) / "build"
         build.mkdir()
         try:

@@ -220,3 +220,30 @@ def worse_runs(rows: list[dict], system: str, reference: str) -> list[int]:
         if row["status"] != "ok" or not row["horizontal_max"] < other["horizontal_max"]:
             worse.append(run)
     return worse
+
+
+def largest_differences(rows: list[dict], system: str, other: str) -> dict[str, float]:
+    """Per metric, the largest |difference| between ``system``'s and ``other``'s runs on
+    the same parameter set (runs that failed in either are left out; a metric NaN in
+    both is no difference, NaN in one only is infinite): how far two implementations of
+    one system (the pythonfmu FMUs and the C ones) are apart, run by run."""
+    by_run = {(r["system"], r["run"]): r for r in rows}
+    skip = {"system", "run", "status", "error", "worker", "fmu_loads", "wall_time"}
+    worst: dict[str, float] = {}
+    for (name, run), row in sorted(by_run.items()):
+        twin = by_run.get((other, run))
+        if name != system or twin is None or row["status"] != "ok" or twin["status"] != "ok":
+            continue
+        for key, value in row.items():
+            if key in skip or key.startswith(("plant.", "controller.", "reference.")) \
+                    or not isinstance(value, float):
+                continue
+            theirs = twin.get(key, math.nan)
+            if math.isnan(value) and math.isnan(theirs):
+                gap = 0.0
+            elif math.isnan(value) or math.isnan(theirs):
+                gap = math.inf
+            else:
+                gap = abs(value - theirs)
+            worst[key] = max(worst.get(key, 0.0), gap)
+    return worst

@@ -1,6 +1,8 @@
 """Benchmark of the paper's system (make bench): our master (Gauss-Seidel, Jacobi),
-libcosim on the same FMUs, and the in-process loop of the pure cores; ratios, cost
-against the horizon, peak memory of a 3600 s run, and where the time goes.
+libcosim on the same FMUs, and the in-process loop of the pure cores; the same for the
+native system (systems/paper_native.ssd: the C plant, controller and reference) and the
+whole `auv-fmi run` of both; ratios, cost against the horizon, peak memory of a 3600 s
+run, and where the time goes.
 
 Prints figures only; nothing here is a pass/fail test (timings on a shared machine vary).
 Usage: python benchmarks/bench.py [--repeats 3] [--horizon 300] [--quick]
@@ -25,6 +27,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "benchmarks"))
 SYSTEM = ROOT / "systems" / "paper.ssd"
+NATIVE = ROOT / "systems" / "paper_native.ssd"
 STEP = 0.01
 
 
@@ -34,12 +37,12 @@ def timed(function) -> float:
     return time.perf_counter() - began
 
 
-def master_run(algorithm: str, stop: float):
+def master_run(algorithm: str, stop: float, system: Path = SYSTEM):
     from master import simulate
 
     def run():
         with tempfile.TemporaryDirectory() as folder:
-            simulate(SYSTEM, stop_time=stop, algorithm=algorithm,
+            simulate(system, stop_time=stop, algorithm=algorithm,
                      results_file=Path(folder) / "results.csv", keep=False)
     return run
 
@@ -54,12 +57,23 @@ print(time.perf_counter() - began)
 """
 
 
-def libcosim_wall(stop: float) -> float:
+def libcosim_wall(stop: float, system: Path = SYSTEM) -> float:
     """libcosim's wall time for the run, measured inside a process of its own: libcosim
     loads its own copies of the FMUs' libraries, which this process then need not unload."""
-    done = subprocess.run([sys.executable, "-c", LIBCOSIM_CHILD, str(SYSTEM), repr(stop),
+    done = subprocess.run([sys.executable, "-c", LIBCOSIM_CHILD, str(system), repr(stop),
                            repr(STEP)], capture_output=True, text=True, check=True)
     return float(done.stdout.strip().splitlines()[-1])
+
+
+def cli_run_wall(system: Path, stop: float) -> float:
+    """Wall time of the whole ``auv-fmi run`` (start of the process to its exit: imports,
+    loading, the run, results.csv, metrics), as a user sees it."""
+    with tempfile.TemporaryDirectory() as folder:
+        began = time.perf_counter()
+        subprocess.run([str(Path(sys.executable).with_name("auv-fmi")), "run", str(system),
+                        "--stop-time", repr(stop), "--out", folder], check=True,
+                       capture_output=True)
+        return time.perf_counter() - began
 
 
 def in_process_run(stop: float):
@@ -72,8 +86,12 @@ def median_time(make, repeats: int) -> float:
     return statistics.median(timed(make) for _ in range(repeats))
 
 
-def median_libcosim(stop: float, repeats: int) -> float:
-    return statistics.median(libcosim_wall(stop) for _ in range(repeats))
+def median_libcosim(stop: float, repeats: int, system: Path = SYSTEM) -> float:
+    return statistics.median(libcosim_wall(stop, system) for _ in range(repeats))
+
+
+def median_cli(system: Path, stop: float, repeats: int) -> float:
+    return statistics.median(cli_run_wall(system, stop) for _ in range(repeats))
 
 
 CATEGORIES = (
@@ -141,6 +159,25 @@ def main() -> int:
     a, c, d = walls["(a)"], walls["(c)"], walls["(d)"]
     print(f"\na/d = {a / d:.2f}   (target <= 1.5)")
     print(f"c/a = {c / a:.2f}   (target >= 2, aim 3)")
+    native = {
+        "(e) native system, our master": lambda: median_time(
+            master_run("gauss-seidel", args.horizon, NATIVE), args.repeats),
+        "(f) native system, libcosim": lambda: median_libcosim(args.horizon, args.repeats,
+                                                               NATIVE),
+        "(g) auv-fmi run, paper.ssd": lambda: median_cli(SYSTEM, args.horizon, args.repeats),
+        "(h) auv-fmi run, paper_native.ssd": lambda: median_cli(NATIVE, args.horizon,
+                                                                args.repeats),
+    }
+    print(f"\nnative system (C plant, C controller, C reference)\n{'run':34s} "
+          f"{'wall [s]':>9s} {'us/step':>9s}")
+    for name, measure_wall in native.items():
+        walls[name[:3]] = wall = measure_wall()
+        print(f"{name:34s} {wall:9.2f} {1e6 * wall / steps:9.1f}")
+    e, f, g, h = (walls[k] for k in ("(e)", "(f)", "(g)", "(h)"))
+    print(f"\nh/g = {h / g:.2f}   (target <= 0.2: the native system's whole run against the "
+          "pythonfmu system's)")
+    print(f"e/f = {e / f:.2f}   (target <= 1: our master against libcosim on the native "
+          "FMUs)")
     if not args.quick:
         print("\ncost against the horizon, (a) Gauss-Seidel:")
         base = None
