@@ -17,6 +17,7 @@ import cProfile
 import os
 import platform
 import pstats
+import re
 import statistics
 import subprocess
 import sys
@@ -98,7 +99,8 @@ CATEGORIES = (
     ("plant core", ("plant_fmu/core.py",)),
     ("controller core", ("controller_fmu/core.py", "controller_fmu/adaptation.py",
                          "controller_fmu/filters.py", "controller_fmu/guidance.py",
-                         "controller_fmu/parameters.py")),
+                         "controller_fmu/parameters.py", "controller_fmu/crab.py",
+                         "controller_fmu/design.py")),
     ("reference core", ("reference_fmu/core.py",)),
     ("FMU slave wrappers (pythonfmu, GuardedSlave, slaves)", (
         "pythonfmu/fmi2slave.py", "fmu_common/slave.py", "slave_auvplant.py",
@@ -106,6 +108,13 @@ CATEGORIES = (
     ("fmpy FMI call wrappers", ("fmpy/fmi2.py", "fmpy/fmi1.py")),
     ("master bookkeeping", ("master/",)),
 )
+
+
+def untagged(filename: str) -> str:
+    """The source path without the content tag that auv-fmi build gives the packages and
+    slave scripts bundled into an FMU (controller_fmu_3f2a9c1e/core.py ->
+    controller_fmu/core.py)."""
+    return re.sub(r"_[0-9a-f]{8}(?=/|\.py$)", "", filename)
 
 
 def profile(stop: float) -> list[tuple[str, float, float]]:
@@ -119,6 +128,7 @@ def profile(stop: float) -> list[tuple[str, float, float]]:
     totals = dict.fromkeys([name for name, _ in CATEGORIES] + ["numpy, math and builtins",
                                                                "other"], 0.0)
     for (filename, _, _), (_, _, own, _, _) in stats.stats.items():
+        filename = untagged(filename)
         for name, patterns in CATEGORIES:
             if any(p in filename for p in patterns):
                 totals[name] += own
