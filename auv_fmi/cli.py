@@ -201,7 +201,7 @@ def _pack(args: argparse.Namespace) -> int:
 
 
 def _check_native(args: argparse.Namespace) -> int:
-    from auv_fmi.native_host import NativeHostError, check_native
+    from auv_fmi.runners.native import NativeHostError, check_native
 
     try:
         done = check_native(Path(args.fmu), steps=args.steps, step=args.step)
@@ -262,7 +262,7 @@ def _window(text: str) -> tuple[float, float | None]:
 
 
 def _variation(text: str):
-    from auv_fmi.sampling import parse_variation
+    from auv_fmi.sweep.sampling import parse_variation
 
     try:
         return parse_variation(text)
@@ -273,7 +273,7 @@ def _variation(text: str):
 def _sweep(args: argparse.Namespace) -> int:
     from auv_fmi import sweep as sweeping
     from auv_fmi.progress import ProgressBar
-    from auv_fmi.sweep_report import plot_sweep, summary_tables, write_runs
+    from auv_fmi.sweep.report import plot_sweep, summary_tables, write_runs
     from master.errors import MasterError
 
     # dask sets its loggers to info when it is imported: follow -v/-q instead

@@ -50,7 +50,7 @@ def master_run(algorithm: str, stop: float, system: Path = SYSTEM):
 
 LIBCOSIM_CHILD = """
 import sys, time
-from auv_fmi.libcosim_runner import run_libcosim
+from auv_fmi.runners.libcosim import run_libcosim
 began = time.perf_counter()
 run_libcosim(sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), ["plant.x", "plant.y",
                                                                      "plant.z"])

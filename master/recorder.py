@@ -100,17 +100,17 @@ class Recorder:
             self._file = path.open("w", encoding="utf-8", newline="\n")
             self._file.write(",".join(_quote(n) for n in ["time", *names]) + "\n")
             if rows >= STREAM_ROWS and sys.executable and all(k in FLOAT64 for k in kinds):
-                self._file.close()
-                self._file = None
-                self._stream = CsvStream(path, len(names) + 1)
+                try:
+                    self._stream = CsvStream(path, len(names) + 1)
+                except OSError:  # no child process here: write in this one
+                    self._stream = None
+                else:
+                    self._file.close()
+                    self._file = None
 
     def record(self, time: float, values: list) -> None:
         if self._stream is not None and self.table is None:  # the fast path: floats only
-            block = self._stream.block
-            block.append(time)
-            block.extend(values)
-            if len(block) >= self._stream_values:
-                self._stream.send()
+            self._send(time, values)
             self.count += 1
             self.last_time = time
             return
@@ -127,11 +127,7 @@ class Recorder:
                 self.table = grown
             self.table[self.count] = (time, *values)
         if self._stream is not None:
-            block = self._stream.block
-            block.append(time)
-            block.extend(values)
-            if len(block) >= self._stream_values:
-                self._stream.send()
+            self._send(time, values)
         elif self._file is not None:
             if self._strings or self._binaries or self._booleans:
                 cells = [repr(time), *map(repr, values)]
@@ -149,9 +145,13 @@ class Recorder:
         self.count += 1
         self.last_time = time
 
-    @property
-    def _stream_values(self) -> int:
-        return FLUSH_ROWS * (len(self.names) + 1)
+    def _send(self, time: float, values: list) -> None:
+        """A row to the child writer, which gets FLUSH_ROWS rows at a time."""
+        block = self._stream.block
+        block.append(time)
+        block.extend(values)
+        if len(block) >= FLUSH_ROWS * (len(self.names) + 1):
+            self._stream.send()
 
     def flush(self) -> None:
         if self._stream is not None:

@@ -21,7 +21,7 @@ if not sys.platform.startswith("linux"):
 
 
 def test_ecos_tracks_like_our_master(paper_ssd, tmp_path, record_property):
-    from auv_fmi.ecos_runner import host_environment, run_ecos
+    from auv_fmi.runners.ecos import host_environment, run_ecos
 
     assert not {"LD_PRELOAD", "PYTHONHOME", "PYTHONPATH"} & set(host_environment())
     archive = pack(paper_ssd, tmp_path / "paper.ssp")

@@ -14,7 +14,7 @@ POSITIONS = ["plant.x", "plant.y", "plant.z"]
 
 
 def test_libcosim_equals_our_jacobi_master_at_every_step(paper_ssd, record_property):
-    from auv_fmi.libcosim_runner import run_libcosim
+    from auv_fmi.runners.libcosim import run_libcosim
 
     theirs = run_libcosim(paper_ssd, 300.0, 0.01, [*POSITIONS, "controller.tau_u"])
     ours = simulate(paper_ssd, algorithm="jacobi", record=[*POSITIONS, "controller.tau_u"])

@@ -108,7 +108,7 @@ def test_the_command_line_sets_a_component_step(lab, tmp_path):
 @pytest.mark.skipif(importlib.util.find_spec("libcosimpy") is None,
                     reason="libcosimpy is not installed")
 def test_libcosim_gives_the_same_multi_rate_jacobi_run(paper_ssd, tmp_path):
-    from auv_fmi.libcosim_runner import run_libcosim, write_osp_config
+    from auv_fmi.runners.libcosim import run_libcosim, write_osp_config
 
     steps = {"controller": 0.02}
     osp = write_osp_config(paper_ssd, tmp_path / "OspSystemStructure.xml", 0.01, steps)

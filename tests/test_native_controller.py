@@ -216,7 +216,7 @@ def test_inputs_are_the_state_then_the_reference(fmu_dir):
 def test_a_sweep_of_the_native_system_equals_the_pythonfmu_one_run_by_run(paper_ssd, tmp_path):
     """The same parameter sets (plant and controller values) on both systems: every
     metric within 1e-6 (positions in m, thrusts in N, estimates in their units)."""
-    from auv_fmi.sweep_report import largest_differences, read_runs
+    from auv_fmi.sweep.report import largest_differences, read_runs
     from tests.fmu_tools import auv_fmi
 
     native = paper_ssd.with_name("paper_native.ssd")

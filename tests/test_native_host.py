@@ -1,4 +1,4 @@
-"""Every FMU in a native FMI host without Python (auv_fmi/fmi2_host.c), started with a
+"""Every FMU in a native FMI host without Python (auv_fmi/runners/fmi2_host.c), started with a
 minimal environment: no LD_PRELOAD, PYTHONHOME or PYTHONPATH. The pythonfmu FMUs start the
 Python they were built with (fmu_common/python_host.c) and exit cleanly, also under
 valgrind; what is missing on another machine is reported at instantiation, naming the
@@ -18,8 +18,8 @@ import pytest
 from fmpy import extract
 
 from auv_fmi.build import C_FMUS, FMUS, PYTHON_HOST_CONFIG, fmi_version, have_c_toolchain
-from auv_fmi.native_host import compile_host, minimal_environment
-from auv_fmi.native_host import fmu_args as host_args
+from auv_fmi.runners.native import compile_host, minimal_environment
+from auv_fmi.runners.native import fmu_args as host_args
 from tests.fmu_tools import auv_fmi
 
 if not sys.platform.startswith("linux"):

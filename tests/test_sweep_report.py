@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from auv_fmi.sweep_report import (
+from auv_fmi.sweep.report import (
     binned_table,
     plot_sweep,
     rank_correlation,

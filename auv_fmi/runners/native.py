@@ -1,4 +1,4 @@
-"""Run an FMU in a native FMI 2.0 host without Python (``auv_fmi/fmi2_host.c``), started
+"""Run an FMU in a native FMI 2.0 host without Python (``auv_fmi/runners/fmi2_host.c``), started
 with a minimal environment: what the FMU Compliance Checker, OMSimulator or ecos give it.
 
 ``auv-fmi check-native FMU`` uses it to show that an FMU loads, runs and exits cleanly

@@ -1,6 +1,6 @@
 /*
  * A minimal native FMI 2.0 co-simulation host: no Python in the process, as in the FMU
- * Compliance Checker, OMSimulator or ecos. auv_fmi.native_host compiles and runs it
+ * Compliance Checker, OMSimulator or ecos. auv_fmi.runners.native compiles and runs it
  * (`auv-fmi check-native`, tests/test_native_host.py).
  *
  *   fmi2_host [--steps N] [--step H] [--instances K] [--cycles C] [--no-free]
