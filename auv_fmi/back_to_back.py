@@ -14,6 +14,8 @@ readable model.
 from __future__ import annotations
 
 import argparse
+import shutil
+import sys
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -177,8 +179,6 @@ class CInstance:
         return self
 
     def __exit__(self, *exc) -> None:
-        import shutil
-
         self.slave.terminate()
         self.slave.freeInstance()
         shutil.rmtree(self.unzipped, ignore_errors=True)
@@ -199,16 +199,24 @@ def markdown(rows: list[Comparison]) -> str:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--stop-time", type=float, default=300.0)
-    parser.add_argument("cases", nargs="*", default=list(CASES))
+    parser.add_argument("cases", nargs="*", help=f"of {', '.join(CASES)} (default: all)")
     args = parser.parse_args(argv)
-    with tempfile.TemporaryDirectory() as folder:
-        import shutil
+    unknown = [name for name in args.cases if name not in CASES]
+    if unknown:
+        parser.error(f"no case {unknown[0]!r}: the cases are {', '.join(CASES)}")
+    from master.errors import MasterError
 
+    with tempfile.TemporaryDirectory() as folder:
         systems = Path(folder) / "systems"
         systems.mkdir()
         shutil.copy(ROOT / "systems" / SYSTEM, systems / SYSTEM)
         (Path(folder) / "fmus").symlink_to(ROOT / "fmus")
-        rows = [closed_loop(systems, name, args.stop_time) for name in args.cases]
+        try:
+            rows = [closed_loop(systems, name, args.stop_time)
+                    for name in args.cases or CASES]
+        except MasterError as error:  # e.g. the FMUs are not built: auv-fmi build
+            print(f"back_to_back: {error}", file=sys.stderr)
+            return 1
     print(markdown(rows))
     return 0
 

@@ -230,3 +230,17 @@ def test_a_sweep_of_the_native_system_equals_the_pythonfmu_one_run_by_run(paper_
     gaps = largest_differences(rows, str(paper_ssd), str(native))
     assert len(gaps) > 30 and "horizontal_max" in gaps and "mean_m_u_hat" in gaps
     assert max(gaps.values()) <= 1e-6, max(gaps.items(), key=lambda item: item[1])
+
+
+def test_the_back_to_back_command_refuses_what_it_cannot_run(tmp_path, monkeypatch, capsys):
+    from auv_fmi import back_to_back
+
+    with pytest.raises(SystemExit) as refused:
+        back_to_back.main(["nope"])
+    assert refused.value.code == 2 and "no case 'nope'" in capsys.readouterr().err
+    (tmp_path / "systems").mkdir()
+    (tmp_path / "systems" / "paper_cplant.ssd").write_text(
+        (back_to_back.ROOT / "systems" / "paper_cplant.ssd").read_text())
+    monkeypatch.setattr(back_to_back, "ROOT", tmp_path)  # no fmus/ there
+    assert back_to_back.main(["paper", "--stop-time", "1"]) == 1
+    assert "HelixReference.fmu does not exist" in capsys.readouterr().err
