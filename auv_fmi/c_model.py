@@ -11,6 +11,7 @@ tests/test_native_controller.py keeps them equal to what this module writes.
 from __future__ import annotations
 
 import importlib
+import math
 import uuid
 import xml.etree.ElementTree as ElementTree
 from dataclasses import dataclass
@@ -87,9 +88,13 @@ def model_description(model: CModel) -> bytes:
     return pretty
 
 
-def _c_number(value: float) -> str:
-    text = repr(float(value))
-    return text if any(ch in text for ch in ".en") else text + ".0"
+def _c_number(name: str, value: float) -> str:
+    """A C double literal that reads back as ``value`` exactly."""
+    number = float(value)
+    if not math.isfinite(number):
+        raise ValueError(f"start value of {name} = {number}: a C FMU needs a finite one")
+    text = repr(number)
+    return text if any(ch in text for ch in ".e") else text + ".0"
 
 
 def variables_header(model: CModel) -> str:
@@ -98,6 +103,10 @@ def variables_header(model: CModel) -> str:
     kind of check the Python core makes (controller only)."""
     slave = model.instance()
     variables = list(slave.vars.values())
+    for index, variable in enumerate(variables):  # the C code indexes by value reference
+        if variable.value_reference != index:
+            raise ValueError(f"{model.slave}: variable {variable.name} has value reference "
+                             f"{variable.value_reference}, not its index {index}")
     causalities = [v.causality.name for v in variables]
     first_input = causalities.index("input") if "input" in causalities else None
     first_output = causalities.index("output")
@@ -125,7 +134,7 @@ def variables_header(model: CModel) -> str:
     lines += [f'    "{v.name}",' for v in variables]
     lines += ["};", "", "/* start values (Booleans: 1 true, 0 false) */",
               "static const double STARTS[N_VARIABLES] = {"]
-    lines += [f"    {_c_number(float(s))}, /* {v.name} */" for v, s in zip(variables, starts)]
+    lines += [f"    {_c_number(v.name, s)}, /* {v.name} */" for v, s in zip(variables, starts)]
     lines += ["};", "", "static const unsigned char IS_BOOLEAN[N_VARIABLES] = {"]
     lines += [f"    {int(isinstance(v, Boolean))}, /* {v.name} */" for v in variables]
     lines += ["};"]
