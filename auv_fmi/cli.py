@@ -71,6 +71,7 @@ def _remove_if_empty(out: Path, existed: bool) -> None:
 def _run(args: argparse.Namespace) -> int:
     from auv_fmi.progress import ProgressBar
     from master import simulate
+    from master.csv_stream import CsvStreamError
     from master.errors import Interrupted, MasterError, SimulationError
 
     out = Path(args.out)
@@ -107,6 +108,9 @@ def _run(args: argparse.Namespace) -> int:
         if _rows(out / "results.csv") == 0:
             _remove_if_empty(out, existed)
         return _fail("run", error, 2)
+    except CsvStreamError as error:  # the child writing results.csv failed
+        bar.close()
+        return _fail("run", error)
     except MasterError as error:
         bar.close()
         kept = ""

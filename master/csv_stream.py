@@ -38,9 +38,12 @@ class CsvStream:
             stdin=subprocess.PIPE, stdout=subprocess.DEVNULL, stderr=self._errors,
             start_new_session=True)
         self.block = array("d")
+        self._error: CsvStreamError | None = None  # once the child failed
 
     def send(self) -> None:
         """Send the rows in :attr:`block` to the child."""
+        if self._error is not None:
+            raise self._error
         if not self.block:
             return
         try:
@@ -52,6 +55,8 @@ class CsvStream:
 
     def close(self) -> None:
         """Send the last rows, wait until the child has written them all."""
+        if self._error is not None:
+            raise self._error
         try:
             self.send()
         finally:
@@ -60,16 +65,25 @@ class CsvStream:
             except OSError:
                 pass
             code = self._child.wait()
-            if code != 0:
-                self._fail()
-            self._errors.close()
+        if code != 0:
+            self._fail()
+        self._errors.close()
 
     def _fail(self) -> None:
-        self._child.wait()
-        self._errors.seek(0)
-        said = self._errors.read().decode(errors="replace").strip().splitlines()
-        raise CsvStreamError(f"{self.path}: the results writer failed"
-                             + (f": {said[-1]}" if said else f" (exit {self._child.returncode})"))
+        """Raise the child's error (its last line on stderr), the same every time."""
+        if self._error is None:
+            try:
+                self._child.stdin.close()
+            except OSError:
+                pass
+            self._child.wait()
+            self._errors.seek(0)
+            said = self._errors.read().decode(errors="replace").strip().splitlines()
+            self._errors.close()
+            self._error = CsvStreamError(
+                f"{self.path}: the results writer failed"
+                + (f": {said[-1]}" if said else f" (exit {self._child.returncode})"))
+        raise self._error
 
 
 def _main(path: str, columns: int) -> None:

@@ -63,5 +63,26 @@ def test_a_failing_writer_is_an_error_naming_the_file(tmp_path):
     stream.block.extend([0.0, 1.0])
     with pytest.raises(CsvStreamError, match=r"missing folder/r\.csv: the results writer "
                                              r"failed: .*No such file or directory"):
-        stream.send()
+        for _ in range(10_000):  # until the pipe notices that the child is gone
+            stream.block.extend([0.0, 1.0])
+            stream.send()
+    with pytest.raises(CsvStreamError, match="missing folder"):  # the same error again
         stream.close()
+
+
+def test_auv_fmi_run_says_when_the_results_writer_fails(paper_ssd, tmp_path, monkeypatch,
+                                                        capsys):
+    """The child writer dies (here: it is not Python); the run ends with exit 1 and the
+    file named, no traceback."""
+    import sys
+
+    from auv_fmi import cli
+
+    monkeypatch.setattr(sys, "executable", "/bin/false")
+    out = tmp_path / "out"
+    code = cli.main(["run", str(paper_ssd.with_name("paper_native.ssd")), "--stop-time", "30",
+                     "--out", str(out)])
+    assert code == 1
+    said = capsys.readouterr().err
+    assert f"auv-fmi run: {out / 'results.csv'}: the results writer failed" in said
+    assert "Traceback" not in said
