@@ -262,3 +262,14 @@ def test_fmi3_state_is_saved_and_restored(paper_fmi3):
             assert all(np.array_equal(a[n], b[n]) for n in names)
         finally:
             simulation.close()
+
+
+@pytest.mark.parametrize(("name", "value", "words"), [
+    ("plant.m_u", -1.0, "AUVPlantC3 'plant': initialisation failed: parameter m_u = -1.0 "
+                        "must be > 0"),
+    ("plant.h_max", 0.0, "parameter h_max = 0.0 must be > 0"),
+])
+def test_the_fmi3_plant_words_a_bad_parameter_as_the_python_plant(paper_fmi3, name, value,
+                                                                   words):
+    with pytest.raises(MasterError, match=words.replace("(", r"\(").replace(".", r"\.")):
+        simulate(paper_fmi3, stop_time=1.0, parameters={name: value})

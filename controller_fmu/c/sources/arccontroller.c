@@ -28,9 +28,7 @@ static void model_reset(Data *d)
 
 /* ------------------------------------------------ controller_fmu/design.py: derive */
 enum { N_SIGMA_SHARE = 5 };
-/* SIGMA_SHARE: bounds of the unknown forces as shares of a thrust limit */
-static const char *const SIGMA_NAMES[N_SIGMA_SHARE] = {"sigma_u", "sigma_v", "sigma_r",
-                                                       "sigma_w", "W"};
+/* the bounds of SIGMA_SHARE (W, sigma_*), derived as pairs */
 static const int SIGMA_LOW[N_SIGMA_SHARE] = {V_sigma_u_min, V_sigma_v_min, V_sigma_r_min,
                                              V_sigma_w_min, V_W_min};
 static const int SIGMA_HIGH[N_SIGMA_SHARE] = {V_sigma_u_max, V_sigma_v_max, V_sigma_r_max,
@@ -45,7 +43,6 @@ static int pending(const double *p, unsigned char *names)
         if (names[SIGMA_LOW[i]] != names[SIGMA_HIGH[i]])
             names[SIGMA_LOW[i]] = names[SIGMA_HIGH[i]] = 0;
     for (i = 0; i < FIRST_INPUT; i++) count += names[i];
-    (void)SIGMA_NAMES;
     return count;
 }
 
@@ -108,7 +105,7 @@ static int check(const double *p, char *why, size_t size)
         if (!isfinite(p[i])) what = "is not finite";
         else if (CHECK[i] == CHECK_NONNEGATIVE && p[i] < 0.0) what = "must be >= 0";
         else if (CHECK[i] == CHECK_POSITIVE && p[i] <= 0.0) what = "must be > 0";
-        if (what) { snprintf(why, size, "parameter %s = %s %s", NAMES[i], R(0, p[i]), what); return 1; }
+        if (what) return parameter_message(why, size, NAMES[i], p[i], what);
     }
     if (p[V_alpha_u_min] >= p[V_alpha_u_max]) {
         snprintf(why, size, "parameter alpha_u_min = %s must be below alpha_u_max = %s",
@@ -145,10 +142,8 @@ static int check(const double *p, char *why, size_t size)
         }
     }
     for (i = 0; i < FIRST_INPUT; i++)
-        if (DERIVABLE[i] && CHECK[i] != CHECK_FINITE && p[i] <= 0.0) {
-            snprintf(why, size, "parameter %s = %s must be > 0", NAMES[i], R(0, p[i]));
-            return 1;
-        }
+        if (DERIVABLE[i] && CHECK[i] != CHECK_FINITE && p[i] <= 0.0)
+            return parameter_message(why, size, NAMES[i], p[i], "must be > 0");
     largest = p[GAMMA0[0]];
     for (i = 1; i < N_THETA; i++) largest = py_max(largest, p[GAMMA0[i]]);
     if (largest > p[V_lambda_M]) {
@@ -190,14 +185,9 @@ static int model_initialize(Data *d, char *why, size_t size)
 
 static int model_step(Data *d, double t, double h, char *why, size_t size)
 {
-    char value[40];
     int i;
     for (i = FIRST_INPUT; i < FIRST_OUTPUT; i++)
-        if (!isfinite(d->r[i])) {
-            snprintf(why, size, "input %s = %s at t = %.6g s is not finite", NAMES[i],
-                     py_repr(d->r[i], value, sizeof(value)), t);
-            return 1;
-        }
+        if (!isfinite(d->r[i])) return input_message(why, size, NAMES[i], d->r[i], t);
     if (d->core.has_time && !(t > d->core.time)) {
         snprintf(why, size, "the sample at t = %.6g s is not after the previous one at "
                  "t = %.6g s", t, d->core.time);

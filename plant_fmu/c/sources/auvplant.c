@@ -17,26 +17,16 @@ static void model_reset(Data *d) { plant_reset(d); }
 static int model_initialize(Data *d, char *why, size_t size)
 {
     const char *what = "";
-    char value[40];
     int bad = plant_check_parameters(d, &what);
-    if (bad >= 0) {
-        snprintf(why, size, "parameter %s = %s %s", NAMES[bad], py_repr(d->r[bad], value, 40),
-                 what);
-        return 1;
-    }
+    if (bad >= 0) return parameter_message(why, size, NAMES[bad], d->r[bad], what);
     plant_initialize(d);
     return 0;
 }
 
 static int model_step(Data *d, double t, double h, char *why, size_t size)
 {
-    char value[40];
     int bad = plant_check_inputs(d);
-    if (bad >= 0) {
-        snprintf(why, size, "input %s = %s at t = %.6g s is not finite", NAMES[bad],
-                 py_repr(d->r[bad], value, 40), t);
-        return 1;
-    }
+    if (bad >= 0) return input_message(why, size, NAMES[bad], d->r[bad], t);
     plant_step(d, t, h);
     return 0;
 }

@@ -11,6 +11,7 @@
 
 #include "fmi3Functions.h"
 #include "auvplant_model.h"
+#include "pyrepr.h"
 
 #define TOKEN "{9d2c4e6a-1f3b-4a5c-8e7d-0b1a2c3d4e05}"
 
@@ -89,11 +90,13 @@ fmi3Status fmi3ExitInitializationMode(fmi3Instance instance)
 {
     Instance *in = (Instance *)instance;
     const char *what = "";
+    char why[200];
     int bad = plant_check_parameters(&in->data, &what);
     if (bad >= 0) {
         in->data.failed = 1;
-        logf_(in, fmi3Error, "AUVPlantC3 '%s': initialisation failed: parameter %s = %g %s",
-              in->instance_name, NAMES[bad], in->data.r[bad], what);
+        parameter_message(why, sizeof(why), NAMES[bad], in->data.r[bad], what);
+        logf_(in, fmi3Error, "AUVPlantC3 '%s': initialisation failed: %s", in->instance_name,
+              why);
         return fmi3Error;
     }
     plant_initialize(&in->data);
@@ -114,6 +117,7 @@ fmi3Status fmi3DoStep(fmi3Instance instance, fmi3Float64 t, fmi3Float64 h, fmi3B
 {
     Instance *in = (Instance *)instance;
     int bad;
+    char why[200];
     (void)noPrior;
     *eventHandlingNeeded = *terminateSimulation = *earlyReturn = fmi3False;
     *lastSuccessfulTime = t;
@@ -125,8 +129,8 @@ fmi3Status fmi3DoStep(fmi3Instance instance, fmi3Float64 t, fmi3Float64 h, fmi3B
     bad = plant_check_inputs(&in->data);
     if (bad >= 0) {
         in->data.failed = 1;
-        logf_(in, fmi3Error, "AUVPlantC3 '%s': doStep failed: input %s = %g at t = %.6g s is "
-              "not finite", in->instance_name, NAMES[bad], in->data.r[bad], t);
+        input_message(why, sizeof(why), NAMES[bad], in->data.r[bad], t);
+        logf_(in, fmi3Error, "AUVPlantC3 '%s': doStep failed: %s", in->instance_name, why);
         return fmi3Error;
     }
     plant_step(&in->data, t, h);

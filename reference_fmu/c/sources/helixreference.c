@@ -42,14 +42,10 @@ static void helix_publish(Data *d, double t)
 
 static int model_initialize(Data *d, char *why, size_t size)
 {
-    char value[40];
     int i;
     for (i = 0; i < FIRST_OUTPUT; i++)
-        if (!isfinite(d->r[i])) {
-            snprintf(why, size, "parameter %s = %s is not finite", NAMES[i],
-                     py_repr(d->r[i], value, sizeof(value)));
-            return 1;
-        }
+        if (!isfinite(d->r[i])) return parameter_message(why, size, NAMES[i], d->r[i],
+                                                         "is not finite");
     helix_publish(d, d->start_time);
     return 0;
 }
