@@ -120,10 +120,7 @@ fmi2Status fmi2Terminate(fmi2Component c) { (void)c; return fmi2OK; }
 
 fmi2Status fmi2Reset(fmi2Component c)
 {
-    Instance *in = (Instance *)c;
-    double start_time = in->data.start_time;
-    model_reset(&in->data);
-    in->data.start_time = start_time;
+    model_reset(&((Instance *)c)->data); /* as right after fmi2Instantiate */
     return fmi2OK;
 }
 
