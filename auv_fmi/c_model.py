@@ -41,10 +41,6 @@ class CModel:
         return getattr(importlib.import_module(module), name)(instance_name="c_model")
 
 
-#: Per variable kind of parameter check (controller_fmu.parameters): the generated header
-#: gives the C code the same classification as the Python core.
-CHECKS = {"signed": "CHECK_FINITE", "zero": "CHECK_NONNEGATIVE", "positive": "CHECK_POSITIVE"}
-
 MODELS = {
     "ARCControllerC": CModel(
         "ARCControllerC", "controller_fmu.slave_arccontroller:ARCController",
@@ -97,10 +93,11 @@ def _c_number(name: str, value: float) -> str:
     return text if any(ch in text for ch in ".e") else text + ".0"
 
 
-def variables_header(model: CModel) -> str:
+def variables_header(model: CModel, guid: str) -> str:
     """The C header: value references as an enum (V_<name>), names, start values,
-    which are Boolean, the first input and output, the GUID, and for each parameter the
-    kind of check the Python core makes (controller only)."""
+    which are Boolean, the first input and output, the ``guid`` (that of
+    :func:`model_description`), and for each parameter the kind of check the Python core
+    makes (controller only)."""
     slave = model.instance()
     variables = list(slave.vars.values())
     for index, variable in enumerate(variables):  # the C code indexes by value reference
@@ -110,7 +107,6 @@ def variables_header(model: CModel) -> str:
     causalities = [v.causality.name for v in variables]
     first_input = causalities.index("input") if "input" in causalities else None
     first_output = causalities.index("output")
-    guid = etree.fromstring(model_description(model)).get("guid")
     starts = [getattr(slave, v.name) for v in variables]
     lines = [
         f"/* Variables of {model.identifier}, value reference = index: written by "
@@ -162,16 +158,13 @@ def parameter_checks(model: CModel) -> dict[str, str]:
         return {}
     from dataclasses import fields
 
-    from controller_fmu import parameters as p
+    from controller_fmu.parameters import BOOLEAN_NAMES, ARCParameters, value_check
+    from fmu_common import validate
 
-    kinds = {}
-    for f in fields(p.ARCParameters):
-        if f.name in p.BOOLEAN_NAMES:
-            continue
-        kind = ("signed" if f.name in p._SIGNED else "zero" if f.name in p._ZERO_ALLOWED
-                else "positive")
-        kinds[f.name] = CHECKS[kind]
-    return kinds
+    kinds = {validate.finite: "CHECK_FINITE", validate.nonnegative: "CHECK_NONNEGATIVE",
+             validate.positive: "CHECK_POSITIVE"}
+    return {f.name: kinds[value_check(f.name)] for f in fields(ARCParameters)
+            if f.name not in BOOLEAN_NAMES}
 
 
 def derived_names() -> tuple[str, ...]:
@@ -183,8 +176,10 @@ def derived_names() -> tuple[str, ...]:
 
 def files(model: CModel) -> dict[Path, str]:
     """The files written for ``model``: path -> text."""
-    return {model.folder / "modelDescription.xml": model_description(model).decode(),
-            model.folder / "sources" / model.header: variables_header(model)}
+    description = model_description(model)
+    guid = etree.fromstring(description).get("guid")
+    return {model.folder / "modelDescription.xml": description.decode(),
+            model.folder / "sources" / model.header: variables_header(model, guid)}
 
 
 def write_all() -> list[Path]:

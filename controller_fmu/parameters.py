@@ -26,6 +26,15 @@ _ZERO_ALLOWED = {"mu", "kappa", "alpha_u_min", "k_u", "k_uu", "k_v", "k_vv", "k_
                  "alos_gain", "crab_filter_share", *DERIVED}
 
 
+def value_check(name: str):
+    """The check a number parameter ``name`` gets: finite (any sign), nonnegative (0 is
+    derived or allowed) or positive (fmu_common.validate). ARCControllerC makes the same
+    (auv_fmi.c_model writes this classification into its header)."""
+    if name in _SIGNED:
+        return finite
+    return nonnegative if name in _ZERO_ALLOWED else positive
+
+
 def _theta_fields(cls):
     """Add the 4 x 9 theta parameters to ``cls`` as dataclass fields, all 0: derived from
     the vehicle (sigma_*_hat0: 0 is also their derived value)."""
@@ -121,12 +130,7 @@ class ARCParameters:
         for f in fields(self):
             if f.name in BOOLEAN_NAMES:
                 continue
-            if f.name in _SIGNED:
-                finite(f.name, values[f.name])
-            elif f.name in _ZERO_ALLOWED:
-                nonnegative(f.name, values[f.name])
-            else:
-                positive(f.name, values[f.name])
+            value_check(f.name)(f.name, values[f.name])
         if self.alpha_u_min >= self.alpha_u_max:
             raise ParameterError(f"parameter alpha_u_min = {self.alpha_u_min} must be below "
                                  f"alpha_u_max = {self.alpha_u_max}")
