@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import json
 import logging
+import math
 import os
 import sys
 import time
@@ -68,6 +69,30 @@ def _remove_if_empty(out: Path, existed: bool) -> None:
         out.rmdir()
 
 
+#: s, how long one FMI call may take in a sweep before its run is ended (a hung FMU)
+SWEEP_CALL_TIMEOUT = 300.0
+
+
+def _seconds(text: str) -> float:
+    value = float(text)
+    if not (math.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"{text}: must be a number of seconds > 0")
+    return value
+
+
+def isolation(parser: argparse.ArgumentParser, call_default: float | None) -> None:
+    """--no-isolate, --timeout, --call-timeout (master.isolation)."""
+    parser.add_argument("--no-isolate", dest="isolate", action="store_false",
+                        help="call the FMUs in this process (default: in a child process, "
+                             "so that an FMU that crashes or hangs ends only its run)")
+    parser.add_argument("--timeout", type=_seconds, metavar="SECONDS",
+                        help="end a run that takes longer (default: none)")
+    parser.add_argument("--call-timeout", type=_seconds, default=call_default,
+                        metavar="SECONDS",
+                        help="end a run whose FMU does not return from one call within this "
+                             f"(default: {'none' if call_default is None else call_default})")
+
+
 STRICT_HELP = ("refuse an FMU whose modelDescription.xml breaks a rule of the FMI standard "
                "(default: run it, with a warning, where that is unambiguous)")
 
@@ -77,6 +102,7 @@ def _run(args: argparse.Namespace) -> int:
     from master import simulate
     from master.csv_stream import CsvStreamError
     from master.errors import Interrupted, MasterError, SimulationError
+    from master.isolation import FmuCrashError
 
     out = Path(args.out)
     if args.system is None and args.in_process:
@@ -88,6 +114,9 @@ def _run(args: argparse.Namespace) -> int:
         from auv_fmi.in_process import InProcessError, simulate
 
         refused = (InProcessError,)
+    if (args.timeout or args.call_timeout) and (args.in_process or not args.isolate):
+        return _fail("run", ValueError("--timeout and --call-timeout need the FMUs in a "
+                                       "child process: drop --no-isolate / --in-process"), 2)
     order = args.order.replace(",", " ").split() if args.order else None
     bar = ProgressBar()
     began = time.monotonic()
@@ -101,6 +130,9 @@ def _run(args: argparse.Namespace) -> int:
                            **({"component_steps": dict(args.component_step)}
                               if args.component_step else {}),
                            **({"strict": True} if args.strict else {}),
+                           **({"isolate": True, "timeout": args.timeout,
+                               "call_timeout": args.call_timeout}
+                              if args.isolate and not args.in_process else {}),
                            results_file=out / "results.csv", keep=True,
                            progress=bar if bar.enabled else None)
     except Interrupted as error:
@@ -116,6 +148,13 @@ def _run(args: argparse.Namespace) -> int:
     except CsvStreamError as error:  # the child writing results.csv failed
         bar.close()
         return _fail("run", error)
+    except FmuCrashError as error:  # its message says what the results file holds
+        bar.close()
+        if _rows(out / "results.csv") == 0:
+            _remove_if_empty(out, existed)
+        elif error.results is not None:  # how the run ended, beside the rows it kept
+            _write_info(out / "run.json", error.results.info)
+        return _fail("run", MasterError(error.args[0]))
     except MasterError as error:
         bar.close()
         kept = ""
@@ -292,7 +331,9 @@ def _sweep(args: argparse.Namespace) -> int:
     systems = [*args.systems, *args.system]
     if args.workers < 1:
         return _fail("sweep", ValueError(f"--workers {args.workers}: must be >= 1"), 2)
-    settings = sweeping.RunSettings(args.stop_time, args.step, args.algorithm, args.strict)
+    settings = sweeping.RunSettings(args.stop_time, args.step, args.algorithm, args.strict,
+                                    args.isolate, args.timeout,
+                                    args.call_timeout if args.isolate else None)
     try:
         plan = sweeping.plan(systems, args.vary, args.samples, args.seed, dict(args.param),
                              settings, args.window)
@@ -346,7 +387,9 @@ def _sweep(args: argparse.Namespace) -> int:
     (out / "summary.md").write_text(tables)
     plot = plot_sweep(rows, out / "sweep.png", args.threshold)
     print(tables, end="")
-    print(f"{len(rows)} runs in {wall:.1f} s wall, {failed} failed; wrote {csv}, "
+    crashed = sum(1 for r in rows if r["status"] == "crashed")
+    print(f"{len(rows)} runs in {wall:.1f} s wall, {failed - crashed} failed, {crashed} "
+          f"crashed; wrote {csv}, "
           f"{out / 'summary.md'}, {plot}")
     return 1 if rows and failed == len(rows) else 0
 
@@ -453,6 +496,7 @@ def parser() -> argparse.ArgumentParser:
                      help="run the system's components as their Python slaves in this "
                           "process, no FMI (system default: systems/paper.ssd)")
     run.add_argument("--strict", action="store_true", help=STRICT_HELP)
+    isolation(run, call_default=None)
     run.set_defaults(run=_run)
 
     sweep = command(
@@ -478,6 +522,7 @@ def parser() -> argparse.ArgumentParser:
     sweep.add_argument("--algorithm", choices=("gauss-seidel", "jacobi"),
                        help="default: the system's (see run --algorithm)")
     sweep.add_argument("--strict", action="store_true", help=STRICT_HELP)
+    isolation(sweep, call_default=SWEEP_CALL_TIMEOUT)
     sweep.add_argument("--threshold", type=float, default=0.02,
                        help="max horizontal error counted as tracking [m] (default 0.02)")
     sweep.add_argument("--out", default="results/sweep", help="output folder")

@@ -78,6 +78,7 @@ class Slave1(Slave):
         fmi_logging.addLoggerProxy(ctypes.byref(callbacks))
         self._callbacks = callbacks  # the FMU may keep the functions: keep them alive
         self.log.listen_by_name()  # its messages come with the instance, not an id
+        self.mark("fmiInstantiateSlave")
         try:
             self.fmu.instantiate(functions=callbacks, loggingOn=True)
         except Exception as error:

@@ -59,6 +59,7 @@ class Slave3(Slave):
         self._log_callback = fmi3LogMessageCallback(
             lambda environment, status, category, message: self.log.receive(
                 int(status), message.decode("utf-8", "replace") if message else ""))
+        self.mark("fmi3InstantiateCoSimulation")
         try:
             self.fmu.instantiate(visible=False, loggingOn=True, eventModeUsed=False,
                                  earlyReturnAllowed=False, logMessage=self._log_callback)

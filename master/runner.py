@@ -17,6 +17,7 @@ from pathlib import Path
 
 from master.errors import ConfigurationError, SimulationError, SystemFileError
 from master.inputs import InputSeries
+from master.isolation import FmuCrashError, run_isolated
 from master.ordering import check_order, gauss_seidel_order
 from master.recorder import Recorder, Results
 from master.simulation import (
@@ -27,6 +28,7 @@ from master.simulation import (
     load_slaves,
     make_settings,
     parse_record,
+    unpack,
 )
 from master.ssp import read_ssv, read_system
 from master.system import Endpoint
@@ -77,6 +79,13 @@ class Runner:
         self.loads = 0  # how many times the FMUs were unpacked and loaded
         self.runs = 0
         self._copies = itertools.count()
+        self._unpacked: dict[str, Path] | None = None
+
+    def unpacked(self) -> dict[str, Path]:
+        """The FMUs unpacked once for isolated runs (each loads them in its own child)."""
+        if self._unpacked is None:
+            self._unpacked = unpack(self.checked, self.workdir / "isolated")
+        return self._unpacked
 
     def bind(self, parameters: Mapping[str, object] | None) -> dict[str, dict[str, object]]:
         """The per-component bindings of a run: the runner's, overridden by
@@ -112,8 +121,15 @@ class Runner:
 
     def run(self, parameters: Mapping[str, object] | None = None,
             results_file: str | Path | None = None, keep: bool = True,
-            progress: Progress | None = None, inputs=None) -> Results:
+            progress: Progress | None = None, inputs=None, isolate: bool = False,
+            timeout: float | None = None, call_timeout: float | None = None) -> Results:
         """One co-simulation with ``parameters`` ({"component.variable": value}).
+
+        ``isolate``: make the FMU calls in a child process (master.isolation), so that an
+        FMU that crashes, calls exit() or hangs ends the run with
+        :class:`master.isolation.FmuCrashError` (its ``results`` the rows recorded before)
+        instead of killing this process; ``timeout`` (the whole run) and
+        ``call_timeout`` (one FMI call), in seconds, apply to isolated runs only.
 
         With ``results_file`` the rows are streamed to that CSV as the run goes; with
         ``keep=False`` no rows are kept in memory. ``progress(time, start, stop)`` is
@@ -121,6 +137,8 @@ class Runner:
         ``inputs``: a structured array of time series for inputs (master.inputs).
         ``Results.info`` tells how the run was made (settings, order, every parameter's
         value, and ``ended_by`` if it ended early)."""
+        if not isolate and (timeout is not None or call_timeout is not None):
+            raise ConfigurationError("a timeout applies to isolated runs only (isolate=True)")
         bindings = self.bind(parameters)
         series = None
         if inputs is not None:
@@ -130,25 +148,45 @@ class Runner:
         recorder = Recorder([str(e) for e in self.record], s.steps // s.output_every + 1,
                             Path(results_file) if results_file else None, keep,
                             [self.checked.variable(e).type for e in self.record])
+        crashed: FmuCrashError | None = None
         try:
-            simulation = self._ready()
-            simulation.use_inputs(series)
-            self.runs += 1
-            with StopOnInterrupt(simulation):
-                simulation.run(recorder, progress, bindings)
-            simulation.terminate()
+            if isolate:
+                self.runs += 1
+                try:
+                    ending = run_isolated(self, bindings, recorder, series, progress,
+                                          timeout, call_timeout,
+                                          str(results_file) if results_file else None)
+                except FmuCrashError as error:
+                    crashed = error
+                    raise
+            else:
+                simulation = self._ready()
+                simulation.use_inputs(series)
+                self.runs += 1
+                with StopOnInterrupt(simulation):
+                    simulation.run(recorder, progress, bindings)
+                simulation.terminate()
+                ending = simulation.ending
         finally:
             recorder.close()
-        info = {
+            if crashed is not None:
+                crashed.results = recorder.results(self._info(bindings)
+                                                   | {"ended_by": crashed.info()})
+        info = self._info(bindings)
+        if ending is not None:
+            info["ended_by"] = ending.info()
+        return recorder.results(info)
+
+    def _info(self, bindings: dict[str, dict[str, object]]) -> dict:
+        """How a run with ``bindings`` is made (Results.info)."""
+        s = self.settings
+        return {
             "system": str(self.description.source), "algorithm": s.algorithm,
             "start_time": s.start_time, "stop_time": s.stop_time, "step": s.step,
             "output_interval": s.step * s.output_every, "order": self.order,
             "component_steps": {name: value for name, _, value in s.ratios},
             "parameters": effective_parameters(self.checked, bindings),
         }
-        if simulation.ending is not None:
-            info["ended_by"] = simulation.ending.info()
-        return recorder.results(info)
 
     def close(self) -> None:
         """Free every instance that is not dead and delete the unpacked FMUs."""
@@ -173,7 +211,8 @@ def simulate(system: str | Path, stop_time: float | None = None, step: float | N
              results_file: str | Path | None = None, keep: bool = True,
              progress: Progress | None = None, inputs=None,
              component_steps: dict[str, float] | None = None,
-             strict: bool = False) -> Results:
+             strict: bool = False, isolate: bool = False, timeout: float | None = None,
+             call_timeout: float | None = None) -> Results:
     """Run the SSP system in ``system`` (``.ssd``, ``.ssp``, or one ``.fmu``) once and
     return its results.
 
@@ -186,8 +225,10 @@ def simulate(system: str | Path, stop_time: float | None = None, step: float | N
     goes; with ``keep=False`` no rows are kept in memory (``Results.kept`` is False).
     ``Results.info`` tells how the run was made (settings, order, parameter values).
     ``strict``: refuse an FMU whose modelDescription.xml breaks a rule of the standard
-    (default: run it, with a warning, where that is unambiguous).
+    (default: run it, with a warning, where that is unambiguous). ``isolate``,
+    ``timeout``, ``call_timeout``: see :meth:`Runner.run`.
     """
     with Runner(system, stop_time, step, start_time, algorithm, parameter_files, record,
                 output_interval, order, component_steps, strict) as runner:
-        return runner.run(parameters, results_file, keep, progress, inputs)
+        return runner.run(parameters, results_file, keep, progress, inputs, isolate,
+                          timeout, call_timeout)

@@ -159,19 +159,30 @@ class StopOnInterrupt:
         return False
 
 
-def load_slaves(checked: CheckedSystem, workdir: Path) -> dict[str, Slave]:
-    """Unpack every component's FMU under ``workdir`` and load its binary (one Slave per
-    component, not yet instantiated)."""
+def unpack(checked: CheckedSystem, workdir: Path) -> dict[str, Path]:
+    """Unpack every component's FMU under ``workdir``; the folder of each."""
+    return {name: Path(extract(str(component.fmu), unzipdir=str(workdir / name)))
+            for name, component in checked.system.components.items()}
+
+
+def load_slaves(checked: CheckedSystem, workdir: Path,
+                unpacked: dict[str, Path] | None = None) -> dict[str, Slave]:
+    """Unpack every component's FMU under ``workdir`` (unless ``unpacked`` gives the
+    folders) and load its binary (one Slave per component, not yet instantiated)."""
+    from master import crumb
     from master.fmi1 import Slave1
     from master.fmi3 import Slave3
 
+    unpacked = unpacked or unpack(checked, workdir)
     slaves = {}
     for name, component in checked.system.components.items():
-        unzipped = extract(str(component.fmu), unzipdir=str(workdir / name))
+        unzipped = unpacked[name]
+        if crumb.CURRENT is not None:
+            crumb.CURRENT.mark(name, "loading its binary")
         description = checked.descriptions[name]
         kind = {"1.0": Slave1, "2.0": Slave}.get(description.fmiVersion, Slave3)
         try:
-            slaves[name] = kind(name, description, Path(unzipped))
+            slaves[name] = kind(name, description, unzipped)
         except Exception as error:
             for slave in slaves.values():
                 slave.terminate_and_free()

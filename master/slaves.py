@@ -23,6 +23,7 @@ from fmpy.fmi2 import (
 )
 from fmpy.model_description import ModelDescription
 
+from master import crumb as crumbs
 from master.errors import SimulationError
 from master.fmi_logging import STATUS_NAMES, FmuLog
 
@@ -80,6 +81,9 @@ class Slave:
         self.description = description
         self.variables = {v.name: v for v in description.modelVariables}
         self.log = FmuLog(name)
+        #: where this process is, for a parent that watches it (master.isolation)
+        self.crumb = crumbs.CURRENT
+        self._codes: dict[str, int] = {}  # call -> its code in the crumb
         self.fmu = self._create(unzipped)
         self.instantiated = False
         self.alive = True  # False after fmi2Fatal: never call the instance again
@@ -88,6 +92,15 @@ class Slave:
 
     def call(self, what: str, function, *args, time: float | None = None):
         """Run an FMI call; on failure raise SimulationError with the FMU's messages."""
+        crumb = self.crumb
+        if crumb is not None:  # inline: about 0.3 us a call (master.crumb)
+            code = self._codes.get(what)
+            if code is None:
+                code = self._codes[what] = crumb.code(self.name, what)
+            head = crumb.head
+            head[0] = code
+            if time is not None:
+                head[1] = time
         try:
             return function(*args)
         except FMICallException as error:
@@ -98,7 +111,13 @@ class Slave:
             raise failure(self.name, what, time, status, self.log.errors(),
                           self.status_prefix) from None
 
+    def mark(self, what: str, time: float | None = None) -> None:
+        """Tell a watching parent the call this process makes next (master.crumb)."""
+        if self.crumb is not None:
+            self.crumb.mark(self.name, what, time)
+
     def instantiate(self) -> None:
+        self.mark("fmi2Instantiate")
         try:
             self.fmu.instantiate(callbacks=self.log.callbacks, loggingOn=True)
         except Exception as error:

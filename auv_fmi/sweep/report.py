@@ -91,13 +91,15 @@ def summary_tables(rows: list[dict], parameters: list[str], threshold: float = 0
         ok = [r for r in group if r["status"] == "ok"]
         usable = [r for r in ok if not math.isnan(r["horizontal_max"])]
         lines = [f"### {system}", "", f"Errors over {_window(ok)}.", "",
-                 "| runs | failed | max horiz. error < "
+                 "| runs | failed | crashed | max horiz. error < "
                  f"{threshold:g} m | median [m] | 95th percentile [m] | worst [m] |",
-                 "|---|---|---|---|---|---|"]
+                 "|---|---|---|---|---|---|---|"]
+        crashed = sum(1 for r in group if r["status"] == "crashed")
+        failed = len(group) - len(ok) - crashed  # an FMU error, a bad value, ...
         if usable:
             error = np.array([r["horizontal_max"] for r in usable])
             below = int(np.sum(error < threshold))
-            lines.append(f"| {len(group)} | {len(group) - len(ok)} | {below} of {len(group)} "
+            lines.append(f"| {len(group)} | {failed} | {crashed} | {below} of {len(group)} "
                          f"({100 * below / len(group):.1f} %) | {np.median(error):.4f} | "
                          f"{np.percentile(error, 95):.4f} | {error.max():.4f} |")
             worst = usable[int(np.argmax(error))]
@@ -114,14 +116,15 @@ def summary_tables(rows: list[dict], parameters: list[str], threshold: float = 0
                               f"{rank_correlation(np.array([r[p] for r in usable]), error):+.2f}"
                               for p in varied) + " |"]
         else:
-            lines.append(f"| {len(group)} | {len(group) - len(ok)} | 0 of {len(group)} | - | "
+            lines.append(f"| {len(group)} | {failed} | {crashed} | 0 of {len(group)} | - | "
                          "- | - |")
             lines.append("\nNo run gave a max horizontal error: "
                          + ("every run failed (below)." if not ok else
                             "the metric window holds no row of these runs."))
         failures = [r for r in group if r["status"] != "ok"]
         for r in failures[:5]:
-            lines.append(f"\nFailed run #{r['run']}: {r.get('error', '')}")
+            how = "Crashed" if r["status"] == "crashed" else "Failed"
+            lines.append(f"\n{how} run #{r['run']}: {r.get('error', '')}")
         if len(failures) > 5:
             lines.append(f"\n... and {len(failures) - 5} more failed runs (see runs.csv)")
         parts.append("\n".join(lines))

@@ -21,7 +21,7 @@ import time
 import uuid
 from collections.abc import Callable, Iterator, Mapping
 from contextlib import contextmanager
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from distributed import Client, LocalCluster, WorkerPlugin, as_completed, get_worker
@@ -32,6 +32,7 @@ from auv_fmi.report import run_metrics
 from auv_fmi.sweep.sampling import Variation, parameter_sets
 from master import Results, Runner
 from master.errors import MasterError
+from master.isolation import FmuCrashError
 from master.simulation import effective_parameters
 
 PLUGIN = "auv-fmi-runners"
@@ -45,6 +46,21 @@ class RunSettings:
     step: float | None = None
     algorithm: str | None = None  # None: the system's
     strict: bool = False  # refuse FMUs that break a rule of the standard
+    #: each run's FMU calls in a child process (master.isolation), with these time-outs
+    isolate: bool = True
+    timeout: float | None = None
+    call_timeout: float | None = None
+
+    def runner(self) -> dict:
+        """The keyword arguments of master.Runner."""
+        return {"stop_time": self.stop_time, "step": self.step, "algorithm": self.algorithm,
+                "strict": self.strict}
+
+    def run(self) -> dict:
+        """The keyword arguments of master.Runner.run."""
+        if not self.isolate:
+            return {}
+        return {"isolate": True, "timeout": self.timeout, "call_timeout": self.call_timeout}
 
 
 # ------------------------------------------------------------------ on the workers
@@ -68,7 +84,7 @@ class RunnerCache(WorkerPlugin):
                 path = self.folder / f"{digest}.ssp"
                 if not path.is_file():
                     path.write_bytes(archive)
-                self.runners[key] = Runner(path, **asdict(settings))
+                self.runners[key] = Runner(path, **settings.runner())
             return self.runners[key]
 
     def teardown(self, worker=None) -> None:
@@ -93,8 +109,10 @@ def run_on_worker(digest: str, archive: bytes, settings: RunSettings,
     runner = None
     try:
         runner = cache.runner(digest, archive, settings)
-        results = runner.run(parameters)
+        results = runner.run(parameters, **settings.run())
         row |= {"status": "ok", "error": "", **metrics(results, results.info["parameters"])}
+    except FmuCrashError as error:  # the child died or hung: this run's failure only
+        row |= {"status": "crashed", "error": error.cause}
     except MasterError as error:
         row["error"] = str(error.args[0])
     except Exception as error:  # a bug must not stop the sweep either; the row tells it
@@ -136,7 +154,7 @@ def plan(systems: list[str | Path], variations: list[Variation], samples: int, s
     if len(set(result.systems)) != len(result.systems):
         raise ValueError("a system is given twice")
     for system in result.systems:
-        with Runner(system, **asdict(settings)) as runner:
+        with Runner(system, **settings.runner()) as runner:
             nominals = effective_parameters(runner.checked, runner.bind(result.fixed))
             sets = [result.fixed | values for values in
                     parameter_sets(variations, nominals, samples, seed)]
