@@ -258,7 +258,7 @@ def _watch(pid: int, crumb: Crumb, fd: int, recorder, convert, timeout, call_tim
         if done:
             break
         now = time.monotonic()
-        mark = (crumb.head[0], crumb.head[1])
+        mark = crumb.memory[:16]  # the call's code and time, as bytes (NaN != NaN)
         if mark != seen:
             seen, since, delay = mark, now, POLL[0]
         if killed is None:
