@@ -150,8 +150,9 @@ class Runner:
                             [self.checked.variable(e).type for e in self.record])
         crashed: FmuCrashError | None = None
         try:
-            if isolate:
+            if isolate:  # the child loads the FMUs (unpacked once) for this run
                 self.runs += 1
+                self.loads += 1
                 try:
                     ending = run_isolated(self, bindings, recorder, series, progress,
                                           timeout, call_timeout,

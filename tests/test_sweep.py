@@ -33,7 +33,9 @@ def test_a_sweep_gives_what_auv_fmi_run_gives_one_by_one(paper_ssd, tmp_path):
     assert done.returncode == 0, done.stderr
     rows = read_runs(tmp_path / "sweep" / "runs.csv")
     assert [r["run"] for r in rows] == [0, 1, 2] and {r["status"] for r in rows} == {"ok"}
-    assert all(r["fmu_loads"] == 1 for r in rows)  # each worker loaded the FMUs once
+    for worker in {r["worker"] for r in rows}:  # isolated: each run loads its own copy
+        assert sorted(r["fmu_loads"] for r in rows if r["worker"] == worker) == list(
+            range(1, 1 + sum(r["worker"] == worker for r in rows)))
     assert len({r["worker"] for r in rows}) <= 2
     for row in rows:
         values = [f"{name}={row[name]!r}" for name in
@@ -74,7 +76,7 @@ def test_failed_runs_are_rows_and_the_sweep_goes_on(lab):
     loads a fresh copy for its next run. m_v <= 0 style errors: see the CLI test below."""
     ssd = system(lab, "sweep_fatal", {"a": "FirstOrder.fmu", "x": "Fatal.fmu"})
     sweep = plan([ssd], [parse_variation("x.fail_at=0.2:1.8")], 8, seed=3,
-                 settings=RunSettings())
+                 settings=RunSettings(isolate=False))  # the instances' reuse, in process
     with cluster(1, None) as client:
         rows = ordered(sweep, list(execute(sweep, client, final_values)))
     fresh = simulate(ssd)
@@ -154,7 +156,7 @@ def test_an_existing_cluster_is_used_through_its_scheduler_address(paper_ssd, tm
     with LocalCluster(n_workers=1, threads_per_worker=1, dashboard_address=None,
                       local_directory=str(tmp_path / "workers")) as existing:
         done = auv_fmi("sweep", str(paper_ssd), "--samples", "2", "--vary",
-                       "plant.m_u=-30%:+30%", "--stop-time", "61", "--scheduler",
+                       "plant.m_u=-30%:+30%", "--stop-time", "61", "--no-isolate", "--scheduler",
                        existing.scheduler_address, "--out", "remote", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     assert f"on {existing.scheduler_address}" in done.stdout
