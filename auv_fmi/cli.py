@@ -91,6 +91,17 @@ def isolation(parser: argparse.ArgumentParser, call_default: float | None) -> No
                         metavar="SECONDS",
                         help="end a run whose FMU does not return from one call within this "
                              f"(default: {'none' if call_default is None else call_default})")
+    parser.set_defaults(call_default=call_default)
+
+
+def _timeouts_refused(command: str, args: argparse.Namespace, in_process: bool = False
+                      ) -> int | None:
+    """Exit 2 if --timeout or --call-timeout is given without isolation, else None."""
+    given = args.timeout is not None or args.call_timeout != args.call_default
+    if given and (in_process or not args.isolate):
+        return _fail(command, ValueError("--timeout and --call-timeout need the FMUs in a "
+                                         "child process: drop --no-isolate / --in-process"), 2)
+    return None
 
 
 STRICT_HELP = ("refuse an FMU whose modelDescription.xml breaks a rule of the FMI standard "
@@ -114,9 +125,9 @@ def _run(args: argparse.Namespace) -> int:
         from auv_fmi.in_process import InProcessError, simulate
 
         refused = (InProcessError,)
-    if (args.timeout or args.call_timeout) and (args.in_process or not args.isolate):
-        return _fail("run", ValueError("--timeout and --call-timeout need the FMUs in a "
-                                       "child process: drop --no-isolate / --in-process"), 2)
+    refused_timeouts = _timeouts_refused("run", args, args.in_process)
+    if refused_timeouts is not None:
+        return refused_timeouts
     order = args.order.replace(",", " ").split() if args.order else None
     bar = ProgressBar()
     began = time.monotonic()
@@ -331,6 +342,9 @@ def _sweep(args: argparse.Namespace) -> int:
     systems = [*args.systems, *args.system]
     if args.workers < 1:
         return _fail("sweep", ValueError(f"--workers {args.workers}: must be >= 1"), 2)
+    refused_timeouts = _timeouts_refused("sweep", args)
+    if refused_timeouts is not None:
+        return refused_timeouts
     settings = sweeping.RunSettings(args.stop_time, args.step, args.algorithm, args.strict,
                                     args.isolate, args.timeout,
                                     args.call_timeout if args.isolate else None)

@@ -3,7 +3,7 @@ simulation time, kept in memory that the parent process shares (master.isolation
 that when an FMU kills or hangs that process the parent can say where it happened.
 
 Written before every FMI call (``Slave.call``, the instantiation, loading a binary): a
-dictionary lookup and two stores into a shared float64 array, about 0.1 us. Each
+dictionary lookup and two stores into a shared float64 array, 0.3-0.4 us here. Each
 distinct (component, call) gets a code the first time it is seen; its text goes into a
 table in the same memory, which the parent reads after the child is gone.
 """

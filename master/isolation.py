@@ -15,8 +15,8 @@ normally (a status) comes back as the same exception as in process.
 
 Why a fork per run, not a server process: the child starts in about a millisecond with
 everything the parent has imported and checked, and its FMU instances die with it, so
-one run's instance can never be called again in another. The cost is measured in
-docs/performance.md; ``progress`` callbacks run in the child.
+one run's instance can never be called again in another. The cost is in
+docs/errors.md; ``progress`` callbacks run in the child.
 """
 
 from __future__ import annotations

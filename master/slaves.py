@@ -93,7 +93,7 @@ class Slave:
     def call(self, what: str, function, *args, time: float | None = None):
         """Run an FMI call; on failure raise SimulationError with the FMU's messages."""
         crumb = self.crumb
-        if crumb is not None:  # inline: about 0.3 us a call (master.crumb)
+        if crumb is not None:  # inline, not Crumb.mark: 0.3-0.4 us a call
             code = self._codes.get(what)
             if code is None:
                 code = self._codes[what] = crumb.code(self.name, what)

@@ -15,6 +15,7 @@ from auv_fmi.build import build_c_fmu, have_c_toolchain
 from auv_fmi.sweep import RunSettings, cluster, execute, ordered, plan
 from auv_fmi.sweep.sampling import parse_variation
 from master import Runner, simulate
+from master.errors import ConfigurationError
 from master.isolation import FmuCrashError
 from tests.fmu_tools import auv_fmi, component, final_values, write_system
 
@@ -86,7 +87,7 @@ def test_a_hang_in_instantiate_and_the_run_time_out(crasher, tmp_path, monkeypat
 
 
 def test_a_timeout_without_isolation_is_refused(crasher):
-    with pytest.raises(Exception, match="isolated runs only"):
+    with pytest.raises(ConfigurationError, match="isolated runs only"):
         simulate(_system(crasher, "refused"), timeout=1.0)
 
 
@@ -115,6 +116,9 @@ def test_auv_fmi_run_hang_with_call_timeout(crasher):
     assert "did not return from fmi2DoStep within 1 s at t = 0.25 s" in done.stderr
     done = auv_fmi("run", str(_system(crasher, "cli_hang", 4)), "--no-isolate",
                    "--timeout", "1", cwd=crasher)
+    assert done.returncode == 2 and "--timeout and --call-timeout need" in done.stderr
+    done = auv_fmi("sweep", str(_system(crasher, "cli_hang", 4)), "--samples", "2",
+                   "--no-isolate", "--call-timeout", "1", cwd=crasher)
     assert done.returncode == 2 and "--timeout and --call-timeout need" in done.stderr
 
 
