@@ -13,9 +13,10 @@ from __future__ import annotations
 import math
 import mmap
 
-#: float64 slots at the start: the call's code, its time, rows written, rows consumed
+#: float64 slots at the start: the call's code, its time, rows written, rows consumed, and
+#: the heap's bytes written and consumed (positions counted from the start, never wrapped)
 HEAD = 8
-CODE, TIME, WRITTEN, CONSUMED = 0, 1, 2, 3
+CODE, TIME, WRITTEN, CONSUMED, HEAP_WRITTEN, HEAP_CONSUMED = 0, 1, 2, 3, 4, 5
 NAMES = 512  # distinct (component, call) texts
 NAME_BYTES = 192
 TABLE_OFFSET = HEAD * 8
@@ -23,16 +24,18 @@ RING_OFFSET = TABLE_OFFSET + NAMES * NAME_BYTES
 
 
 class Crumb:
-    """The shared record of the current FMI call, and the ring of recorded rows after it
-    (``width`` float64 values per row, ``rows`` rows)."""
+    """The shared record of the current FMI call; after it the ring of recorded rows
+    (``rows`` rows of ``row_size`` bytes) and the heap of ``heap`` bytes that holds the
+    rows' String and Binary values (master.isolation packs both)."""
 
-    def __init__(self, width: int, rows: int):
-        self.width, self.rows = width, rows
-        self.memory = mmap.mmap(-1, RING_OFFSET + 8 * max(1, width * rows))
+    def __init__(self, row_size: int, rows: int, heap: int = 0):
+        self.row_size, self.rows, self.heap = row_size, rows, heap
+        self.heap_offset = RING_OFFSET + row_size * rows
+        # anonymous memory: the pages are allocated when first written
+        self.memory = mmap.mmap(-1, self.heap_offset + max(8, heap))
         self.head = memoryview(self.memory)[:TABLE_OFFSET].cast("d")
         self.head[CODE] = -1.0
         self.head[TIME] = math.nan
-        self.ring = memoryview(self.memory)[RING_OFFSET:].cast("d")
         self._codes: dict[tuple[str, str], int] = {}
 
     def code(self, component: str, what: str) -> int:
@@ -68,7 +71,6 @@ class Crumb:
 
     def close(self) -> None:
         self.head.release()
-        self.ring.release()
         self.memory.close()
 
 

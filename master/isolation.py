@@ -22,6 +22,7 @@ docs/errors.md; ``progress`` callbacks run in the child.
 from __future__ import annotations
 
 import ctypes
+import faulthandler
 import importlib
 import math
 import os
@@ -30,18 +31,21 @@ import signal
 import struct
 import threading
 import time
-from collections.abc import Callable
 
 from master import crumb as crumbs
-from master.crumb import CONSUMED, RING_OFFSET, WRITTEN, Crumb
+from master.crumb import CONSUMED, HEAP_CONSUMED, HEAP_WRITTEN, RING_OFFSET, WRITTEN, Crumb
 from master.errors import ConfigurationError, SimulationError
 from master.simulation import Ending, Simulation, StopOnInterrupt, load_slaves
 
-#: recorded types whose values a float64 holds exactly (the ring's values)
-EXACT_IN_FLOAT64 = {"Real": float, "Float64": float, "Float32": float, "Integer": int,
-                    "Enumeration": int, "Int8": int, "UInt8": int, "Int16": int,
-                    "UInt16": int, "Int32": int, "UInt32": int, "Boolean": bool}
+#: the ring's struct code for each recorded type, which holds its values exactly; a String
+#: or Binary value goes to the heap, the ring holds its length in bytes (-1: none)
+RING_CODES = {"Real": "d", "Float64": "d", "Float32": "d", "Integer": "q",
+              "Enumeration": "q", "Int8": "q", "UInt8": "q", "Int16": "q", "UInt16": "q",
+              "Int32": "q", "UInt32": "q", "Int64": "q", "UInt64": "Q", "Boolean": "?",
+              "String": "q", "Binary": "q"}
+IN_HEAP = ("String", "Binary")
 RING_ROWS = 1 << 14  # rows the child may be ahead of the parent
+HEAP_BYTES = 1 << 26  # bytes of String and Binary values it may be ahead (address space)
 POLL = (0.001, 0.05)  # s, the parent's shortest and longest wait between looks
 
 
@@ -64,21 +68,30 @@ class FmuCrashError(SimulationError):
                 "time": self.time}
 
 
-def unsupported(kinds: list[str], names: list[str]) -> str | None:
-    """Why a run recording columns of ``kinds`` cannot be isolated, or None."""
-    for name, kind in zip(names, kinds):
-        if kind not in EXACT_IN_FLOAT64:
-            return f"it records {name} of type {kind}, which the shared ring does not hold"
-    return None
+class Layout:
+    """How a row of ``kinds`` lies in the ring: time, one value per column, and when some
+    columns are String or Binary, where in the heap the row's bytes start."""
+
+    def __init__(self, kinds: list[str], names: list[str]):
+        for name, kind in zip(names, kinds):
+            if kind not in RING_CODES:
+                raise ConfigurationError(f"cannot isolate the run: it records {name} of "
+                                         f"type {kind}, which the shared ring does not hold")
+        self.names = names
+        #: indexes (in values) of the columns whose bytes are in the heap
+        self.in_heap = [i for i, kind in enumerate(kinds) if kind in IN_HEAP]
+        codes = "".join(RING_CODES[kind] for kind in kinds)
+        self.row = struct.Struct("=d" + codes + ("Q" if self.in_heap else ""))
 
 
 class RingRecorder:
-    """The child's recorder: each row into the shared ring, waiting while the ring is
-    full (the parent takes rows out as they come)."""
+    """The child's recorder: each row into the shared ring (its String and Binary bytes
+    into the heap), waiting while either is full (the parent takes rows out as they
+    come)."""
 
-    def __init__(self, crumb: Crumb):
-        self.crumb, self.count, self.last_time = crumb, 0, None
-        self._row = struct.Struct(f"{crumb.width}d")
+    def __init__(self, crumb: Crumb, layout: Layout):
+        self.crumb, self.layout, self.count, self.last_time = crumb, layout, 0, None
+        self._row = layout.row
         self._memory = crumb.memory
 
     def record(self, time_: float, values: list) -> None:
@@ -86,11 +99,59 @@ class RingRecorder:
         head = crumb.head
         while k - head[CONSUMED] >= crumb.rows:
             time.sleep(0.0005)
+        if self.layout.in_heap:
+            values = self._into_heap(time_, values)
         self._row.pack_into(self._memory, RING_OFFSET + (k % crumb.rows) * self._row.size,
                             time_, *values)
         self.count = k + 1
         head[WRITTEN] = k + 1
         self.last_time = time_
+
+    def _into_heap(self, time_: float, values: list) -> list:
+        """The row with each String and Binary value's bytes written to the heap and
+        replaced by their length, and where they start appended."""
+        crumb, head = self.crumb, self.crumb.head
+        values = list(values)
+        pieces = []
+        for i in self.layout.in_heap:
+            value = values[i]
+            if value is None:
+                values[i] = -1
+                continue
+            data = value.encode("utf-8", "surrogateescape") if isinstance(value, str) \
+                else bytes(value)
+            values[i] = len(data)
+            pieces.append(data)
+        data = b"".join(pieces)
+        if len(data) > crumb.heap:
+            raise SimulationError(f"the String and Binary values of the row at t = "
+                                  f"{time_:g} s are {len(data)} bytes, more than the "
+                                  f"{crumb.heap} an isolated run can hold per row; run it "
+                                  f"with --no-isolate (isolate=False)", None, time_)
+        start = int(head[HEAP_WRITTEN])
+        while start + len(data) - head[HEAP_CONSUMED] > crumb.heap:
+            time.sleep(0.0005)
+        _heap_write(crumb, start, data)
+        head[HEAP_WRITTEN] = start + len(data)
+        values.append(start)
+        return values
+
+
+def _heap_write(crumb: Crumb, position: int, data: bytes) -> None:
+    at = position % crumb.heap
+    first = min(len(data), crumb.heap - at)
+    base = crumb.heap_offset
+    crumb.memory[base + at: base + at + first] = data[:first]
+    if first < len(data):
+        crumb.memory[base: base + len(data) - first] = data[first:]
+
+
+def _heap_read(crumb: Crumb, position: int, n: int) -> bytes:
+    at = position % crumb.heap
+    first = min(n, crumb.heap - at)
+    base = crumb.heap_offset
+    data = crumb.memory[base + at: base + at + first]
+    return data if first == n else data + crumb.memory[base: base + n - first]
 
 
 def _portable(error: BaseException) -> tuple:
@@ -115,7 +176,24 @@ def _rebuilt(module: str, name: str, args: tuple, attributes: dict) -> BaseExcep
         return SimulationError(f"{name}: {args[0] if args else ''}")
 
 
-def _child(runner, bindings, series, progress, crumb: Crumb, fd: int) -> None:
+#: glibc's on_exit(): exit() calls the function with the status
+_ON_EXIT = ctypes.CFUNCTYPE(None, ctypes.c_int, ctypes.c_void_p)
+_EXIT_AT_ONCE = _ON_EXIT(lambda status, _: os._exit(status))
+
+
+def _exit_at_once() -> None:
+    """Make exit(n) called in an FMU end the child with n at once. Without this, exit()
+    runs the exit handlers and destructors of every library the parent had loaded (a
+    pythonfmu FMU's interpreter, NumPy's BLAS threads ...), which in a forked child may
+    crash and turn exit(3) into a SIGSEGV. Registered last, it runs first."""
+    try:
+        ctypes.CDLL(None).on_exit(_EXIT_AT_ONCE, None)
+    except (OSError, AttributeError):  # not glibc: exit() as it is
+        pass
+
+
+def _child(runner, bindings, series, progress, crumb: Crumb, layout: Layout,
+           fd: int) -> None:
     """In the forked child: load, instantiate, run, report on ``fd``; never returns."""
     code = 0
     try:
@@ -125,6 +203,8 @@ def _child(runner, bindings, series, progress, crumb: Crumb, fd: int) -> None:
         except (OSError, AttributeError):
             pass
         signal.signal(signal.SIGINT, signal.default_int_handler)
+        faulthandler.disable()  # a crash is the parent's to report, once
+        _exit_at_once()
         crumbs.CURRENT = crumb
         simulation = None
         try:
@@ -133,7 +213,7 @@ def _child(runner, bindings, series, progress, crumb: Crumb, fd: int) -> None:
                                     runner.record, slaves)
             simulation.use_inputs(series)
             with StopOnInterrupt(simulation):
-                simulation.run(RingRecorder(crumb), progress, bindings)
+                simulation.run(RingRecorder(crumb, layout), progress, bindings)
             simulation.terminate()
             message = ("ok", simulation.ending)
         except BaseException as error:
@@ -176,17 +256,32 @@ class _Interrupts:
         return False
 
 
-def _take_rows(crumb: Crumb, recorder, convert: list[Callable] | None) -> None:
+def _take_rows(crumb: Crumb, recorder, layout: Layout) -> None:
     """Move the rows the child wrote since the last look into ``recorder``."""
     head = crumb.head
     first, last = int(head[CONSUMED]), int(head[WRITTEN])
-    width, ring = crumb.width, crumb.ring
-    for k in range(first, last):
-        start = (k % crumb.rows) * width
-        row = ring[start: start + width].tolist()
-        values = row[1:] if convert is None else [f(v) for f, v in zip(convert, row[1:])]
-        recorder.record(row[0], values)
-    head[CONSUMED] = last
+    size, rows, in_heap = layout.row.size, crumb.rows, layout.in_heap
+    while first < last:  # the rows in one stretch of the ring, then after it wraps
+        start = first % rows
+        n = min(last - first, rows - start)
+        stretch = crumb.memory[RING_OFFSET + start * size: RING_OFFSET + (start + n) * size]
+        for row in layout.row.iter_unpack(stretch):
+            if in_heap:
+                values = list(row[1:])
+                position = values.pop()
+                for i in in_heap:
+                    length = values[i]
+                    if length < 0:
+                        values[i] = None
+                    else:
+                        values[i] = _heap_read(crumb, position, length)
+                        position += length
+                head[HEAP_CONSUMED] = position
+                recorder.record(row[0], values)
+            else:
+                recorder.record(row[0], row[1:])
+        first += n
+        head[CONSUMED] = first
 
 
 def run_isolated(runner, bindings: dict, recorder, series, progress,
@@ -198,23 +293,19 @@ def run_isolated(runner, bindings: dict, recorder, series, progress,
     for name, value in (("timeout", timeout), ("call timeout", call_timeout)):
         if value is not None and not (math.isfinite(value) and value > 0):
             raise ConfigurationError(f"{name} {value} must be a number of seconds > 0")
-    kinds = [runner.checked.variable(e).type for e in runner.record]
-    names = [str(e) for e in runner.record]
-    why = unsupported(kinds, names)
-    if why:
-        raise ConfigurationError(f"cannot isolate the run: {why}")
-    convert = None if all(EXACT_IN_FLOAT64[k] is float for k in kinds) else \
-        [EXACT_IN_FLOAT64[k] for k in kinds]
-    crumb = Crumb(len(names) + 1, min(RING_ROWS, runner.settings.steps + 2))
+    layout = Layout([runner.checked.variable(e).type for e in runner.record],
+                    [str(e) for e in runner.record])
+    crumb = Crumb(layout.row.size, min(RING_ROWS, runner.settings.steps + 2),
+                  HEAP_BYTES if layout.in_heap else 0)
     read_fd, write_fd = os.pipe()
     try:
         pid = os.fork()
         if pid == 0:  # the child
             os.close(read_fd)
-            _child(runner, bindings, series, progress, crumb, write_fd)
+            _child(runner, bindings, series, progress, crumb, layout, write_fd)
         os.close(write_fd)
         with _Interrupts(pid) as interrupts:
-            status, killed, data = _watch(pid, crumb, read_fd, recorder, convert, timeout,
+            status, killed, data = _watch(pid, crumb, read_fd, recorder, layout, timeout,
                                           call_timeout)
         component, function, at = crumb.where()
     finally:
@@ -234,7 +325,8 @@ def run_isolated(runner, bindings: dict, recorder, series, progress,
                      function, cause)
 
 
-def _watch(pid: int, crumb: Crumb, fd: int, recorder, convert, timeout, call_timeout
+def _watch(pid: int, crumb: Crumb, fd: int, recorder, layout: Layout, timeout,
+           call_timeout
            ) -> tuple[int, str | None, bytes]:
     """Take rows and the report until the child ends; kill it on a time-out. Returns its
     wait status, the time-out that killed it (None) and its report (b"" if none)."""
@@ -245,7 +337,7 @@ def _watch(pid: int, crumb: Crumb, fd: int, recorder, convert, timeout, call_tim
     delay = POLL[0]
     killed = None
     while True:
-        _take_rows(crumb, recorder, convert)
+        _take_rows(crumb, recorder, layout)
         while True:
             try:
                 chunk = os.read(fd, 1 << 16)
@@ -270,7 +362,7 @@ def _watch(pid: int, crumb: Crumb, fd: int, recorder, convert, timeout, call_tim
                 os.kill(pid, signal.SIGKILL)
         time.sleep(delay)
         delay = min(POLL[1], delay * 1.5)
-    _take_rows(crumb, recorder, convert)
+    _take_rows(crumb, recorder, layout)
     os.set_blocking(fd, True)
     while chunk := os.read(fd, 1 << 16):
         chunks.append(chunk)

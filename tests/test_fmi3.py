@@ -273,3 +273,20 @@ def test_the_fmi3_plant_words_a_bad_parameter_as_the_python_plant(paper_fmi3, na
                                                                    words):
     with pytest.raises(MasterError, match=words.replace("(", r"\(").replace(".", r"\.")):
         simulate(paper_fmi3, stop_time=1.0, parameters={name: value})
+
+
+def test_an_isolated_run_records_every_type_as_in_process(lab, tmp_path):
+    """Int64, UInt64 beyond 2**53, Strings and Binary values come out of the child's
+    ring and heap exactly as the in-process recorder has them."""
+    values = {"int64_param": ("Integer", str(-(2**62))), "uint64_param":
+              ("Integer", str(2**64 - 100)), "s_param": ("String", 'é "q", ' + "x" * 300),
+              "bin_param": ("Binary", "00c0ffee" * 15), "b_param": ("Boolean", "true")}
+    ssd = write_system(lab, "isolated3", component("a", "AllTypes3.fmu", values))
+    direct = simulate(ssd, results_file=tmp_path / "direct.csv")
+    isolated = simulate(ssd, results_file=tmp_path / "isolated.csv", isolate=True)
+    assert isolated.table.dtype == direct.table.dtype
+    for name in direct.table.dtype.names:
+        assert list(isolated[name]) == list(direct[name]), name
+    assert isolated["a.uint64_out"][-1] == 2**64 - 100 and \
+        isolated["a.bin_out"][-1] == bytes.fromhex("00c0ffee" * 15)
+    assert (tmp_path / "isolated.csv").read_bytes() == (tmp_path / "direct.csv").read_bytes()

@@ -7,6 +7,8 @@ tests/data/crasher_c fails once gain > 1.5 and level (= gain t) > 0.49."""
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -54,6 +56,30 @@ def test_a_crash_ends_the_run_with_the_rows_before_it(crasher, mode):
     assert error.results.info["ended_by"]["crash"] == MODES[mode]
     fine = simulate(ssd, parameters={"crasher.gain": 2.0}, stop_time=0.25)  # in process
     assert rows.tobytes() == fine.table.tobytes()
+
+
+#: a process whose libraries' exit handlers crash, as a forked child's may (the CI run
+#: that saw exit(3) reported as SIGSEGV): exit(3) must still be reported as exit(3)
+EXIT_HANDLER_CRASHES = """
+import ctypes, os, signal, sys
+from master import simulate
+from master.isolation import FmuCrashError
+crash = ctypes.CFUNCTYPE(None, ctypes.c_int, ctypes.c_void_p)(
+    lambda status, _: os.kill(os.getpid(), signal.SIGSEGV))
+ctypes.CDLL(None).on_exit(crash, None)
+try:
+    simulate(sys.argv[1], parameters={"crasher.gain": 2.0}, isolate=True)
+except FmuCrashError as error:
+    print(error.how, flush=True)
+os._exit(0)  # not through the crashing handler
+"""
+
+
+def test_exit_in_an_fmu_is_reported_as_exit_despite_crashing_exit_handlers(crasher):
+    ssd = _system(crasher, "exit_handlers", mode=3)
+    done = subprocess.run([sys.executable, "-c", EXIT_HANDLER_CRASHES, str(ssd)],
+                          capture_output=True, text=True, timeout=120)
+    assert (done.returncode, done.stdout.strip()) == (0, "exit(3)"), done.stderr
 
 
 def test_isolated_results_equal_in_process_ones_bit_for_bit(crasher, tmp_path):

@@ -18,9 +18,11 @@ from auv_fmi.sweep.report import (
 )
 
 
-def rows_of(system: str, errors: list[float], failed: int = 0) -> list[dict]:
+def rows_of(system: str, errors: list[float], failed: int = 0, crashed: int = 0
+            ) -> list[dict]:
     rows = [{"system": system, "run": i, "status": "ok", "error": "", "worker": "0",
              "fmu_loads": 1, "wall_time": 1.0, "plant.m_u": 100.0 + 10 * i,
+             "window_start": 60.0, "window_end": 300.0,
              "horizontal_max": e, "horizontal_rms": e / 2, "depth_max": 1e-4,
              "settle_time": math.nan, "error_sigma_u": 0.1 * i, "true_sigma_u": 10.0,
              "error_m_u": -2.0, "true_m_u": 100.0 + 10 * i}
@@ -28,6 +30,10 @@ def rows_of(system: str, errors: list[float], failed: int = 0) -> list[dict]:
     rows += [{"system": system, "run": len(errors) + k, "status": "failed",
               "error": "component plant: boom", "worker": "1", "fmu_loads": 1,
               "wall_time": 0.1, "plant.m_u": -1.0} for k in range(failed)]
+    rows += [{"system": system, "run": len(rows) + k, "status": "crashed",
+              "error": "component crasher: the FMU crashed (SIGSEGV) in fmi2DoStep at "
+                       "t = 0.28 s", "worker": "1", "fmu_loads": 1, "wall_time": 0.1,
+              "plant.m_u": -2.0} for k in range(crashed)]
     return rows
 
 
@@ -40,17 +46,21 @@ def test_runs_csv_round_trip_is_exact(tmp_path):
     assert back[3]["status"] == "failed" and "horizontal_max" not in back[3]
     assert back[3]["error"] == "component plant: boom"
     assert path.read_text().splitlines()[0].startswith(
-        "system,run,status,error,worker,fmu_loads,wall_time,plant.m_u,horizontal_max")
+        "system,run,status,error,worker,fmu_loads,wall_time,plant.m_u,window_start,window_end,"
+        "horizontal_max")
 
 
 def test_summary_counts_failed_runs_as_not_tracking_and_names_the_worst():
-    rows = rows_of("a.ssd", [0.005, 0.01, 0.015, 0.03], failed=1) + rows_of("b.ssd", [0.5])
+    rows = rows_of("a.ssd", [0.005, 0.01, 0.015, 0.03], failed=1, crashed=2) + \
+        rows_of("b.ssd", [0.5])
     text = summary_tables(rows, ["plant.m_u"], threshold=0.02)
     a, b = text.split("### b.ssd")
-    assert "| 5 | 1 | 3 of 5 (60.0 %) | 0.0125 |" in a
+    assert "Errors over [60, 300] s" in a
+    assert "| 7 | 1 | 2 | 3 of 7 (42.9 %) | 0.0125 |" in a
     assert "Worst run: #3 (plant.m_u = 130): max 0.0300 m" in a
     assert "Failed run #4: component plant: boom" in a
-    assert "| 1 | 0 | 0 of 1 (0.0 %) |" in b
+    assert "Crashed run #5: component crasher: the FMU crashed (SIGSEGV)" in a
+    assert "| 1 | 0 | 0 | 0 of 1 (0.0 %) |" in b
     assert "| Spearman | +1.00 |" in a  # the error grows with m_u in these rows
 
 
