@@ -81,10 +81,11 @@ def _seconds(text: str) -> float:
 
 
 def isolation(parser: argparse.ArgumentParser, call_default: float | None) -> None:
-    """--no-isolate, --timeout, --call-timeout (master.isolation)."""
-    parser.add_argument("--no-isolate", dest="isolate", action="store_false",
-                        help="call the FMUs in this process (default: in a child process, "
-                             "so that an FMU that crashes or hangs ends only its run)")
+    """--isolate / --no-isolate, --timeout, --call-timeout (master.isolation)."""
+    parser.add_argument("--isolate", action=argparse.BooleanOptionalAction, default=True,
+                        help="call the FMUs in a child process, so that an FMU that crashes "
+                             "or hangs ends only its run (the default); --no-isolate: in "
+                             "this process")
     parser.add_argument("--timeout", type=_seconds, metavar="SECONDS",
                         help="end a run that takes longer (default: none)")
     parser.add_argument("--call-timeout", type=_seconds, default=call_default,

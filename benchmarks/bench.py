@@ -1,8 +1,8 @@
 """Benchmark of the paper's system (make bench): our master (Gauss-Seidel, Jacobi),
 libcosim on the same FMUs, and the in-process loop of the pure cores; the same for the
 native system (systems/paper_native.ssd: the C plant, controller and reference) and the
-whole `auv-fmi run` of both; ratios, cost against the horizon, peak memory of a 3600 s
-run, and where the time goes.
+whole `auv-fmi run` of both; both systems with crash isolation (master.isolation); ratios,
+cost against the horizon, peak memory of a 3600 s run, and where the time goes.
 
 Prints figures only; nothing here is a pass/fail test (timings on a shared machine vary).
 Usage: python benchmarks/bench.py [--repeats 3] [--horizon 300] [--quick]
@@ -38,13 +38,14 @@ def timed(function) -> float:
     return time.perf_counter() - began
 
 
-def master_run(algorithm: str, stop: float, system: Path = SYSTEM):
+def master_run(algorithm: str, stop: float, system: Path = SYSTEM, isolate: bool = False):
     from master import simulate
 
     def run():
         with tempfile.TemporaryDirectory() as folder:
             simulate(system, stop_time=stop, algorithm=algorithm,
-                     results_file=Path(folder) / "results.csv", keep=False)
+                     results_file=Path(folder) / "results.csv", keep=False,
+                     isolate=isolate)
     return run
 
 
@@ -188,6 +189,19 @@ def main() -> int:
           "pythonfmu system's)")
     print(f"e/f = {e / f:.2f}   (target <= 1: our master against libcosim on the native "
           "FMUs)")
+    isolated = {
+        "(i) paper.ssd, isolated": lambda: median_time(
+            master_run("gauss-seidel", args.horizon, isolate=True), args.repeats),
+        "(j) paper_native.ssd, isolated": lambda: median_time(
+            master_run("gauss-seidel", args.horizon, NATIVE, isolate=True), args.repeats),
+    }
+    print(f"\ncrash isolation (the FMU calls in a forked child, master.isolation; (g) and (h) "
+          f"isolate too)\n{'run':34s} {'wall [s]':>9s} {'us/step':>9s}")
+    for name, measure_wall in isolated.items():
+        walls[name[:3]] = wall = measure_wall()
+        print(f"{name:34s} {wall:9.2f} {1e6 * wall / steps:9.1f}")
+    i, j = walls["(i)"], walls["(j)"]
+    print(f"\ni/a = {i / a:.3f}   j/e = {j / e:.3f}   (target <= 1.10: isolation's cost)")
     if not args.quick:
         print("\ncost against the horizon, (a) Gauss-Seidel:")
         base = None

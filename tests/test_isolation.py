@@ -121,7 +121,7 @@ def test_a_timeout_without_isolation_is_refused(crasher):
 def test_auv_fmi_run_exits_1_and_keeps_the_rows(crasher, mode):
     ssd = _system(crasher, f"cli{mode}", mode)
     done = auv_fmi("run", str(ssd), "--param", "crasher.gain=2.0", "--out", "out",
-                   cwd=crasher)
+                   *(["--isolate"] if mode == 3 else []), cwd=crasher)  # the default, said
     assert done.returncode == 1
     csv = crasher / "out" / "results.csv"
     assert done.stderr.strip() == (
