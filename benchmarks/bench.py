@@ -84,6 +84,50 @@ def in_process_run(stop: float):
     return lambda: simulate(Scenario(stop_time=stop, step=STEP))
 
 
+def plain_loop(system: Path, stop: float, outputs: list[str]) -> tuple[float, list[float]]:
+    """benchmarks/plain_loop.c on the system's FMUs, order and connections: its us per
+    step (the stepping loop alone) and the final values of ``outputs``."""
+    import fmpy
+
+    from master import Runner
+
+    with Runner(system) as runner, tempfile.TemporaryDirectory() as folder:
+        binary = Path(folder) / "plain_loop"
+        subprocess.run(["cc", "-O2", "-o", str(binary), str(ROOT / "benchmarks" /
+                        "plain_loop.c"), f"-I{Path(fmpy.__file__).parent / 'c-code'}",
+                        "-ldl", "-lm"], check=True)
+        index = {name: i for i, name in enumerate(runner.order)}
+        unpacked = runner.unpacked()
+        arguments = [str(binary), "--steps", str(round(stop / STEP)), "--step", repr(STEP)]
+        for name in runner.order:
+            description = runner.checked.descriptions[name]
+            arguments += ["--fmu", str(unpacked[name]),
+                          description.coSimulation.modelIdentifier, description.guid]
+        ref = lambda e: str(runner.checked.variable(e).valueReference)  # noqa: E731
+        for c in runner.description.connections:
+            arguments += ["--link", str(index[c.start.component]), ref(c.start),
+                          str(index[c.end.component]), ref(c.end)]
+        for name in outputs:
+            component, _, variable = name.partition(".")
+            arguments += ["--out", str(index[component]),
+                          str(runner.checked.variables[component][variable].valueReference)]
+        lines = subprocess.run(arguments, check=True, capture_output=True,
+                               text=True).stdout.splitlines()
+    return float(lines[0].split()[1]), [float(line.split()[3]) for line in lines[1:]]
+
+
+def master_final(system: Path, stop: float, outputs: list[str], record_all: bool
+                 ) -> tuple[float, list[float]]:
+    """Our master's whole simulate() call on ``system`` (us per step) recording
+    ``outputs`` only, or every output, and their final values."""
+    from master import simulate
+
+    began = time.perf_counter()
+    results = simulate(system, stop_time=stop, record=None if record_all else outputs)
+    wall = time.perf_counter() - began
+    return 1e6 * wall / round(stop / STEP), [float(results[n][-1]) for n in outputs]
+
+
 def median_time(make, repeats: int) -> float:
     return statistics.median(timed(make) for _ in range(repeats))
 
@@ -202,6 +246,26 @@ def main() -> int:
         print(f"{name:34s} {wall:9.2f} {1e6 * wall / steps:9.1f}")
     i, j = walls["(i)"], walls["(j)"]
     print(f"\ni/a = {i / a:.3f}   j/e = {j / e:.3f}   (target <= 1.10: isolation's cost)")
+    xyz = ["plant.x", "plant.y", "plant.z"]
+    print(f"\nthe native system against a plain C loop on the same FMUs (benchmarks/"
+          f"plain_loop.c), median of {args.repeats}, side by side:\n{'run':44s} "
+          f"{'us/step':>9s}  final plant x, y, z")
+    c_loop, master_xyz, master_all = [], [], []
+    for _ in range(args.repeats):
+        c_loop.append(plain_loop(NATIVE, args.horizon, xyz))
+        master_xyz.append(master_final(NATIVE, args.horizon, xyz, False))
+        master_all.append(master_final(NATIVE, args.horizon, xyz, True))
+    rows = {"(k) plain C loop, no recording": c_loop,
+            "(l) our master, x, y, z recorded": master_xyz,
+            "(m) our master, every output recorded": master_all}
+    per = {}
+    for name, measured in rows.items():
+        per[name[:3]] = us = statistics.median(m[0] for m in measured)
+        final = ", ".join(f"{v:.12f}" for v in measured[0][1])
+        print(f"{name:44s} {us:9.2f}  {final}")
+    k_, l_, m_ = per["(k)"], per["(l)"], per["(m)"]
+    print(f"\nl/k = {l_ / k_:.2f}   (target <= 2)   m/k = {m_ / k_:.2f}   (target <= 3); "
+          "(l), (m): the whole simulate() call (reading, loading, set-up, the run)")
     if not args.quick:
         print("\ncost against the horizon, (a) Gauss-Seidel:")
         base = None

@@ -145,6 +145,30 @@ class Recorder:
         self.count += 1
         self.last_time = time
 
+    def record_block(self, rows: np.ndarray) -> None:
+        """Rows of (time, values ...) at once, every column Real (master.hotloop): the
+        same table and file as :meth:`record` row by row, without a Python call per row."""
+        n = len(rows)
+        if self.table is not None:
+            while self.count + n > len(self.table):
+                grown = np.zeros(2 * len(self.table), self.dtype)
+                grown[: self.count] = self.table
+                self.table = grown
+            self.table.view(np.float64).reshape(len(self.table), -1)[
+                self.count: self.count + n] = rows
+        if self._stream is not None:
+            block = self._stream.block
+            block.frombytes(np.ascontiguousarray(rows).tobytes())
+            if len(block) >= FLUSH_ROWS * (len(self.names) + 1):
+                self._stream.send()
+        elif self._file is not None:
+            self._lines.extend(",".join(map(repr, row)) for row in rows.tolist())
+            if len(self._lines) >= FLUSH_ROWS:
+                self.flush()
+        if n:
+            self.count += n
+            self.last_time = float(rows[-1, 0])
+
     def _send(self, time: float, values: list) -> None:
         """A row to the child writer, which gets FLUSH_ROWS rows at a time."""
         block = self._stream.block

@@ -14,6 +14,7 @@ from pathlib import Path
 
 from fmpy import extract
 
+from master import hotloop
 from master.errors import ConfigurationError, Interrupted, SimulationError, SystemFileError
 from master.inputs import InputSeries
 from master.recorder import Recorder
@@ -222,6 +223,8 @@ class Simulation:
         self.slaves = slaves
         #: set when an FMU ended the last run itself (see :class:`Ending`)
         self.ending: Ending | None = None
+        #: whether the last :meth:`advance` ran in C (master.hotloop)
+        self.hot_loop = False
         self._plan(record)
         self.inputs: InputSeries | None = None
         self._input_buffers: dict[str, list[tuple[ValueBuffer, list[Endpoint]]]] = {}
@@ -315,10 +318,16 @@ class Simulation:
         for buffer in self.reads[name]:
             values = buffer.read(time)
             if buffer.kind in FLOATS and not math.isfinite(sum(values)):
-                bad = [n for n, v in zip(buffer.names, values) if not math.isfinite(v)]
-                raise SimulationError(f"component {name}: output {bad[0]} = "
-                                      f"{values[buffer.names.index(bad[0])]} at t = "
-                                      f"{time:.6g} s is not finite", name, time)
+                self.refuse_nonfinite(name, buffer, time)
+
+    @staticmethod
+    def refuse_nonfinite(name: str, buffer: ValueBuffer, time: float) -> None:
+        """Raise the error of a NaN or infinite output in ``buffer``, just read."""
+        values = buffer.values
+        bad = [n for n, v in zip(buffer.names, values) if not math.isfinite(v)]
+        raise SimulationError(f"component {name}: output {bad[0]} = "
+                              f"{values[buffer.names.index(bad[0])]} at t = "
+                              f"{time:.6g} s is not finite", name, time)
 
     def _write(self, name: str, time: float) -> None:
         for buffer, links, adds, maps in self.writes[name]:
@@ -409,8 +418,12 @@ class Simulation:
         its outputs are read at the time it reached, and a last row is recorded there
         (the other components as they are), as fmpy does."""
         reached = slave.step(t, h)
-        if reached is None:
-            return
+        if reached is not None:
+            self.ended(name, reached, recorder)
+
+    def ended(self, name: str, reached: float, recorder: Recorder | None) -> None:
+        """Component ``name`` ended the simulation at ``reached``: read its outputs, record
+        the last row, end the run (raises)."""
         self._read(name, reached)
         last = recorder.last_time if recorder is not None else None
         if recorder is not None and (last is None or reached > last):
@@ -477,6 +490,13 @@ class Simulation:
                  if not slave.description.coSimulation.canHandleVariableCommunicationStepSize]
         if s.ratios or fixed:
             return self._multi_rate(recorder, first, last, progress)
+        self.hot_loop = hotloop.why_not(self, progress, Slave) is None
+        if self.hot_loop:  # native FMI 2.0 FMUs: the same steps in C (master.hotloop)
+            hot = hotloop.HotLoop(self)
+            try:
+                return hot.advance(recorder, first, last)
+            finally:
+                hot.release()
         order = self.order
         steps = [self.slaves[n] for n in order]
         jacobi = s.algorithm == "jacobi"

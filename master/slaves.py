@@ -96,7 +96,7 @@ class Slave:
         if crumb is not None:  # inline, not Crumb.mark: 0.3-0.4 us a call
             code = self._codes.get(what)
             if code is None:
-                code = self._codes[what] = crumb.code(self.name, what)
+                code = self.code(what)
             head = crumb.head
             head[0] = code
             if time is not None:
@@ -104,12 +104,27 @@ class Slave:
         try:
             return function(*args)
         except FMICallException as error:
-            status = error.status
-            self.failed = True
-            if status >= 4:
-                self.alive = False
-            raise failure(self.name, what, time, status, self.log.errors(),
-                          self.status_prefix) from None
+            raise self.failed_call(what, error.status, time) from None
+
+    def failed_call(self, what: str, status: int, time: float | None) -> SimulationError:
+        """After ``what`` returned ``status`` (worse than a warning): mark the instance
+        failed (dead after a fatal status) and give the error to raise."""
+        self.failed = True
+        if status >= 4:
+            self.alive = False
+        return failure(self.name, what, time, status, self.log.errors(), self.status_prefix)
+
+    def code(self, what: str) -> int:
+        """The crumb's code of call ``what`` on this instance (registered on first use)."""
+        code = self._codes.get(what)
+        if code is None:
+            code = self._codes[what] = self.crumb.code(self.name, what)
+        return code
+
+    @property
+    def pythonfmu(self) -> bool:
+        """Made with pythonfmu: its calls run Python code of its own."""
+        return (self.description.generationTool or "").startswith("PythonFMU")
 
     def mark(self, what: str, time: float | None = None) -> None:
         """Tell a watching parent the call this process makes next (master.crumb)."""
@@ -143,11 +158,16 @@ class Slave:
         try:
             self.call("fmi2DoStep", self.fmu.fmi2DoStep, self.fmu.component, t, h, 1, time=t)
         except SimulationError as error:
-            reached = self.ended_itself() if error.status == 2 else None
-            if reached is None:
-                raise
-            return reached_time(reached, t, h)
+            return self.after_failed_step(error, t, h)
         return None
+
+    def after_failed_step(self, error: SimulationError, t: float, h: float) -> float:
+        """The time reached when the failed step [t, t + h] was the FMU ending the
+        simulation (a discard with fmi2Terminated); otherwise ``error`` is raised."""
+        reached = self.ended_itself() if error.status == 2 else None
+        if reached is None:
+            raise error
+        return reached_time(reached, t, h)
 
     def get_state(self):
         return self.call("fmi2GetFMUstate", self.fmu.getFMUstate)

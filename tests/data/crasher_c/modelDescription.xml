@@ -9,7 +9,7 @@
     <ScalarVariable name="gain" valueReference="0" causality="parameter" variability="fixed"><Real start="1"/></ScalarVariable>
     <ScalarVariable name="threshold" valueReference="1" causality="parameter" variability="fixed"><Real start="0.49"/></ScalarVariable>
     <ScalarVariable name="level" valueReference="2" causality="output" variability="continuous" initial="exact"><Real start="0"/></ScalarVariable>
-    <ScalarVariable name="mode" valueReference="0" causality="parameter" variability="fixed" description="1 SIGSEGV (null pointer), 2 abort(), 3 exit(3), 4 hang, 5 stack overflow"><Integer start="1" min="1" max="5"/></ScalarVariable>
+    <ScalarVariable name="mode" valueReference="0" causality="parameter" variability="fixed" description="1 SIGSEGV (null pointer), 2 abort(), 3 exit(3), 4 hang, 5 stack overflow, 6 fmi2Error, 7 level NaN"><Integer start="1" min="1" max="7"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs><Unknown index="3"/></Outputs>

@@ -2,11 +2,13 @@
    that calls it, for the master's crash-isolation tests (master.isolation). Once
    gain > 1.5 and level > threshold, fmi2DoStep fails the way ``mode`` says: 1 writes
    through a null pointer (SIGSEGV), 2 calls abort() (SIGABRT), 3 calls exit(3), 4 never
-   returns, 5 recurses until the stack overflows (SIGSEGV).
+   returns, 5 recurses until the stack overflows (SIGSEGV); and as an FMU may fail
+   without harm to the process, 6 returns fmi2Error, 7 makes level NaN.
 
    fmi2Instantiate hangs when the environment variable CRASHER_HANG_FILE names a file
    whose number (0 if empty) is odd; it writes the number plus one back first, so that
    of the runs sharing that file every second one hangs, whichever process makes it. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -76,7 +78,11 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean p)
 {
     Data *d = (Data *)c;
     (void)t; (void)p;
-    if (d->r[GAIN] > 1.5 && d->r[LEVEL] > d->r[THRESHOLD]) fail(d->mode);
+    if (d->r[GAIN] > 1.5 && d->r[LEVEL] > d->r[THRESHOLD]) {
+        if (d->mode == 6) return fmi2Error;
+        if (d->mode == 7) { d->r[LEVEL] = NAN; return fmi2OK; }
+        fail(d->mode);
+    }
     d->r[LEVEL] += d->r[GAIN] * h;
     return fmi2OK;
 }

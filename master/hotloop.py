@@ -1,0 +1,304 @@
+"""The macro steps in C for systems of native FMI 2.0 FMUs (master/hotloop.c).
+
+:meth:`master.simulation.Simulation.advance` hands its steps to :class:`HotLoop` when
+every component is a native FMI 2.0 FMU (no pythonfmu slave, no FMI 1.0 or 3.0), all
+share one communication step, no input series or progress callback is given, and every
+connected and recorded variable is Real, Integer, Enumeration or Boolean without a value
+map. The C routine runs chunks of :data:`CHUNK` steps calling the FMUs' own functions on
+the Python buffers' arrays; Python records each chunk's rows and turns a failure into the
+error its own loop raises (master.simulation keeps that loop as the reference and for
+every other system). Results are bit-identical (tests/test_hotloop.py).
+
+Ctrl-C is honoured between chunks (about 1000 steps). The library is compiled once from
+hotloop.c with the C compiler into a cache folder (``$XDG_CACHE_HOME/auv-fmi``); without
+a compiler the Python loop runs, with one log line saying so. ``MASTER_HOT_LOOP=0`` in
+the environment (or ``master.hotloop.ENABLED = False``) turns it off.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import hashlib
+import logging
+import os
+import shutil
+import subprocess
+import tempfile
+from ctypes import POINTER, Structure, c_double, c_int, c_long, c_size_t, c_void_p
+from pathlib import Path
+
+import numpy as np
+
+from master.errors import Interrupted, SimulationError
+
+LOG = logging.getLogger(__name__)
+SOURCE = Path(__file__).with_name("hotloop.c")
+CHUNK = 1024
+ENABLED = os.environ.get("MASTER_HOT_LOOP", "1") != "0"
+#: the ValueBuffer kinds the C routine reads and writes (int arrays: FMI 2.0's fmi2Integer
+#: and fmi2Boolean are both int)
+REAL, INT = ("Real",), ("Integer", "Enumeration", "Boolean")
+WHAT_STEP, WHAT_READ, WHAT_WRITE, WHAT_NONFINITE = range(4)
+
+
+class Buffer(Structure):
+    _fields_ = [("function", c_void_p), ("instance", c_void_p), ("refs", c_void_p),
+                ("n", c_size_t), ("values", c_void_p), ("real", c_int), ("code", c_int)]
+
+
+class Term(Structure):
+    _fields_ = [("j", c_int), ("add", c_int), ("source", c_void_p), ("source_real", c_int),
+                ("index", c_int), ("factor", c_double), ("offset", c_double)]
+
+
+class Write(Structure):
+    _fields_ = [("write", c_int), ("first", c_int), ("n", c_int)]
+
+
+class Component(Structure):
+    _fields_ = [("do_step", c_void_p), ("instance", c_void_p), ("step_code", c_int),
+                ("first_write", c_int), ("n_writes", c_int), ("first_read", c_int),
+                ("n_reads", c_int)]
+
+
+class Recorded(Structure):
+    _fields_ = [("value", c_void_p), ("real", c_int)]
+
+
+class Plan(Structure):
+    _fields_ = [("n_components", c_int), ("components", POINTER(Component)),
+                ("writes", POINTER(Write)), ("terms", POINTER(Term)),
+                ("buffers", POINTER(Buffer)), ("jacobi", c_int), ("output_every", c_int),
+                ("n_recorded", c_int), ("recorded", POINTER(Recorded)),
+                ("crumb", c_void_p), ("ring", c_void_p), ("ring_rows", c_long)]
+
+
+class Failure(Structure):
+    _fields_ = [("step", c_long), ("component", c_int), ("what", c_int), ("buffer", c_int),
+                ("status", c_int), ("time", c_double)]
+
+
+_library: ctypes.CDLL | bool | None = False  # False: not looked for yet
+
+
+def library() -> ctypes.CDLL | None:
+    """The compiled hot loop (compiled on first use), or None without a C compiler."""
+    global _library
+    if _library is not False:
+        return _library
+    _library = None
+    source = SOURCE.read_bytes()
+    tag = hashlib.sha256(source).hexdigest()[:12]
+    cache = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "auv-fmi"
+    path = cache / f"hotloop-{tag}.so"
+    if not path.exists():
+        compiler = shutil.which(os.environ.get("CC", "cc")) or shutil.which("gcc")
+        if compiler is None:
+            LOG.info("no C compiler: the master steps native FMUs in Python")
+            return None
+        try:
+            cache.mkdir(parents=True, exist_ok=True)
+            with tempfile.TemporaryDirectory(dir=cache) as folder:
+                built = Path(folder) / path.name
+                subprocess.run([compiler, "-O2", "-fPIC", "-shared", "-ffp-contract=off",
+                                "-o", str(built), str(SOURCE), "-lm"], check=True,
+                               capture_output=True, text=True)
+                os.replace(built, path)  # atomic: parallel first uses are safe
+        except (OSError, subprocess.CalledProcessError) as error:
+            LOG.info("the hot loop did not compile (%s): the master steps in Python",
+                     getattr(error, "stderr", "") or error)
+            return None
+    _library = ctypes.CDLL(str(path))
+    _library.hot_advance.argtypes = [POINTER(Plan), c_long, c_long, c_void_p, c_void_p,
+                                     POINTER(c_long), POINTER(c_double), POINTER(Failure)]
+    _library.hot_advance.restype = c_int
+    return _library
+
+
+def _address(function) -> int:
+    return ctypes.cast(function, c_void_p).value
+
+
+def why_not(simulation, progress, plain: type) -> str | None:
+    """Why ``simulation`` cannot use the hot loop (None: it can). ``plain``: the FMI 2.0
+    Slave class (a subclass is another FMI version)."""
+    if not ENABLED:
+        return "turned off"
+    if progress is not None:
+        return "a progress callback needs every step"
+    if simulation.inputs is not None:
+        return "input series"
+    s = simulation.settings
+    if s.ratios:
+        return "components with their own step"
+    for name, slave in simulation.slaves.items():
+        if type(slave) is not plain:
+            return f"component {name} is not an FMI 2.0 FMU"
+        if slave.pythonfmu:
+            return f"component {name} is a Python FMU"
+        if not slave.description.coSimulation.canHandleVariableCommunicationStepSize:
+            return f"component {name} needs a fixed step"
+    for name, buffers in simulation.reads.items():
+        if any(b.kind not in REAL + INT for b in buffers):
+            return f"component {name} has outputs of a type the C loop does not pass"
+    for name, writes in simulation.writes.items():
+        for buffer, _, adds, maps in writes:
+            if maps or (adds and buffer.kind not in REAL) or buffer.kind not in REAL + INT:
+                return f"component {name}: a mapped, summed or String input"
+    if s.output_every > 2**31 - 1:
+        return "output interval"
+    return None if library() is not None else "no compiled hot loop"
+
+
+class HotLoop:
+    """The C plan of one :class:`~master.simulation.Simulation` (its buffers, in its
+    order), and the chunked run."""
+
+    def __init__(self, simulation):
+        self.simulation = simulation
+        s = simulation.settings
+        self.order = simulation.order
+        crumb = next(iter(simulation.slaves.values())).crumb if simulation.slaves else None
+        self._crumb_view = None
+        buffers, self.buffer_objects, terms, writes, components = [], [], [], [], []
+
+        def add_buffer(slave, buffer, setter: bool) -> int:
+            kind = buffer.kind
+            function = getattr(slave.fmu.dll, f"fmi2{'Set' if setter else 'Get'}"
+                               f"{slave.access[kind]}")
+            what = f"fmi2{'Set' if setter else 'Get'}{kind}"
+            code = slave.code(what) if crumb is not None else 0
+            buffers.append(Buffer(_address(function), slave.fmu.component.value
+                                  if isinstance(slave.fmu.component, c_void_p)
+                                  else slave.fmu.component,
+                                  ctypes.addressof(buffer.refs), buffer.size,
+                                  ctypes.addressof(buffer.values), kind in REAL, code))
+            self.buffer_objects.append((buffer, what))
+            return len(buffers) - 1
+
+        for name in self.order:
+            slave = simulation.slaves[name]
+            first_write = len(writes)
+            for buffer, links, adds, _ in simulation.writes[name]:
+                index = add_buffer(slave, buffer, True)
+                first = len(terms)
+                for add, group in ((0, links), (1, adds)):
+                    for j, source, at, factor, offset, _ in group:
+                        terms.append(Term(j, add, ctypes.addressof(source),
+                                          isinstance(source, ctypes.Array) and
+                                          source._type_ is c_double, at, factor, offset))
+                writes.append(Write(index, first, len(terms) - first))
+            first_read = len(buffers)
+            for buffer in simulation.reads[name]:
+                add_buffer(slave, buffer, False)
+            component = slave.fmu.component
+            components.append(Component(
+                _address(slave.fmu.dll.fmi2DoStep),
+                component.value if isinstance(component, c_void_p) else component,
+                slave.code("fmi2DoStep") if crumb is not None else 0,
+                first_write, len(writes) - first_write, first_read,
+                len(buffers) - first_read))
+        recorded = []
+        for buffer, index in simulation.record_from:
+            size = ctypes.sizeof(buffer.values._type_)
+            recorded.append(Recorded(ctypes.addressof(buffer.values) + index * size,
+                                     buffer.kind in REAL))
+        self.width = len(recorded) + 1
+        self.kinds = simulation.record_kinds
+        self._keep = [(Component * len(components))(*components),
+                      (Write * max(1, len(writes)))(*writes),
+                      (Term * max(1, len(terms)))(*terms),
+                      (Buffer * max(1, len(buffers)))(*buffers),
+                      (Recorded * max(1, len(recorded)))(*recorded)]
+        if crumb is not None:
+            self._crumb_view = c_double.from_buffer(crumb.memory)
+        self.plan = Plan(len(components), *self._keep[:4], s.algorithm == "jacobi",
+                         s.output_every, len(recorded), self._keep[4],
+                         ctypes.addressof(self._crumb_view) if crumb is not None else None)
+        self.rows = np.empty((CHUNK, self.width))
+        self.failure = Failure()
+        self.n_rows, self.last_time = c_long(), c_double()
+        self.ring = None  # the RingRecorder whose ring C writes to (master.isolation)
+
+    def release(self) -> None:
+        """Drop the pointers into the crumb's memory (so that it can be closed)."""
+        self.plan.crumb = self.plan.ring = None
+        self._crumb_view = self.ring = None
+
+    def _into_ring(self, recorder) -> None:
+        """Rows straight into an isolated run's shared ring, each as it is made, when
+        the ring's rows are the C rows (every column Real)."""
+        crumb = getattr(recorder, "crumb", None)
+        if crumb is None or self._crumb_view is None or \
+                not all(kind in REAL for kind in self.kinds):
+            return
+        from master.crumb import RING_OFFSET, WRITTEN
+
+        assert recorder.layout.row.size == 8 * self.width and int(crumb.head[WRITTEN]) == \
+            recorder.count
+        self.ring = recorder
+        self.plan.ring = ctypes.addressof(self._crumb_view) + RING_OFFSET
+        self.plan.ring_rows = crumb.rows
+
+    def advance(self, recorder, first: int, last: int) -> None:
+        """Macro steps ``first`` .. ``last - 1``, as Simulation.advance."""
+        from master.simulation import communication_time
+
+        simulation, s = self.simulation, self.simulation.settings
+        run = library().hot_advance
+        self._into_ring(recorder)
+        for begin in range(first, last, CHUNK):
+            end = min(last, begin + CHUNK)
+            times = _times(begin, end, s.start_time, s.step, communication_time)
+            failed = run(ctypes.byref(self.plan), begin, end, times.ctypes.data,
+                         self.rows.ctypes.data, ctypes.byref(self.n_rows),
+                         ctypes.byref(self.last_time), ctypes.byref(self.failure))
+            if self.ring is not None and self.n_rows.value:
+                self.ring.count += self.n_rows.value
+                self.ring.last_time = self.last_time.value
+            elif recorder is not None and self.n_rows.value:
+                _record(recorder, self.rows[: self.n_rows.value], self.kinds)
+            if failed:
+                self._raise(recorder, times, begin)
+            if simulation.stop_requested:
+                raise Interrupted(f"interrupted at t = {times[-1]:.6g} s, after {end} of "
+                                  f"{s.steps} steps", float(times[-1]))
+
+    def _raise(self, recorder, times: np.ndarray, begin: int) -> None:
+        """What the Python loop does where the C routine stopped."""
+        f, simulation = self.failure, self.simulation
+        name = self.order[f.component]
+        slave = simulation.slaves[name]
+        if f.what == WHAT_STEP:
+            t = float(times[f.step - begin])
+            h = float(times[f.step - begin + 1]) - t
+            error = slave.failed_call("fmi2DoStep", f.status, t)
+            simulation.ended(name, slave.after_failed_step(error, t, h), recorder)
+        buffer, what = self.buffer_objects[f.buffer]
+        if f.what == WHAT_NONFINITE:
+            simulation.refuse_nonfinite(name, buffer, f.time)
+        raise slave.failed_call(what, f.status, f.time)
+
+
+def _times(begin: int, end: int, start: float, step: float, communication_time
+           ) -> np.ndarray:
+    """t_begin .. t_end as master.simulation.communication_time computes each."""
+    start_ns, step_ns = round(start * 1e9), round(step * 1e9)
+    if start_ns / 1e9 == start and step_ns / 1e9 == step and \
+            abs(start_ns) + end * abs(step_ns) < 2**53:
+        return (start_ns + np.arange(begin, end + 1, dtype=np.int64) * step_ns) / 1e9
+    return np.array([communication_time(k, start, step) for k in range(begin, end + 1)])
+
+
+def _record(recorder, rows: np.ndarray, kinds: list[str]) -> None:
+    block = getattr(recorder, "record_block", None)
+    if block is not None and all(kind in REAL for kind in kinds):
+        block(rows)
+        return
+    convert = [float if kind in REAL else bool if kind == "Boolean" else int
+               for kind in kinds]
+    for row in rows.tolist():
+        recorder.record(row[0], [f(v) for f, v in zip(convert, row[1:])])
+
+
+__all__ = ["HotLoop", "SimulationError", "library", "why_not"]
