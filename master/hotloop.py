@@ -10,29 +10,22 @@ error its own loop raises (master.simulation keeps that loop as the reference an
 every other system). Results are bit-identical (tests/test_hotloop.py).
 
 Ctrl-C is honoured between chunks (about 1000 steps). The library is compiled once from
-hotloop.c with the C compiler into a cache folder (``$XDG_CACHE_HOME/auv-fmi``); without
-a compiler the Python loop runs, with one log line saying so. ``MASTER_HOT_LOOP=0`` in
+hotloop.c (master.compiled); without a C compiler the Python loop runs, with one log
+line saying so. ``MASTER_HOT_LOOP=0`` in
 the environment (or ``master.hotloop.ENABLED = False``) turns it off.
 """
 
 from __future__ import annotations
 
 import ctypes
-import hashlib
-import logging
 import os
-import shutil
-import subprocess
-import tempfile
 from ctypes import POINTER, Structure, c_double, c_int, c_long, c_size_t, c_void_p
-from pathlib import Path
 
 import numpy as np
 
+from master.compiled import compiled
 from master.errors import Interrupted, SimulationError
 
-LOG = logging.getLogger(__name__)
-SOURCE = Path(__file__).with_name("hotloop.c")
 CHUNK = 1024
 ENABLED = os.environ.get("MASTER_HOT_LOOP", "1") != "0"
 #: the ValueBuffer kinds the C routine reads and writes (int arrays: FMI 2.0's fmi2Integer
@@ -82,36 +75,17 @@ _library: ctypes.CDLL | bool | None = False  # False: not looked for yet
 
 
 def library() -> ctypes.CDLL | None:
-    """The compiled hot loop (compiled on first use), or None without a C compiler."""
+    """The compiled hot loop (master.compiled), or None without a C compiler."""
     global _library
     if _library is not False:
         return _library
-    _library = None
-    source = SOURCE.read_bytes()
-    tag = hashlib.sha256(source).hexdigest()[:12]
-    cache = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "auv-fmi"
-    path = cache / f"hotloop-{tag}.so"
-    if not path.exists():
-        compiler = shutil.which(os.environ.get("CC", "cc")) or shutil.which("gcc")
-        if compiler is None:
-            LOG.info("no C compiler: the master steps native FMUs in Python")
-            return None
-        try:
-            cache.mkdir(parents=True, exist_ok=True)
-            with tempfile.TemporaryDirectory(dir=cache) as folder:
-                built = Path(folder) / path.name
-                subprocess.run([compiler, "-O2", "-fPIC", "-shared", "-ffp-contract=off",
-                                "-o", str(built), str(SOURCE), "-lm"], check=True,
-                               capture_output=True, text=True)
-                os.replace(built, path)  # atomic: parallel first uses are safe
-        except (OSError, subprocess.CalledProcessError) as error:
-            LOG.info("the hot loop did not compile (%s): the master steps in Python",
-                     getattr(error, "stderr", "") or error)
-            return None
-    _library = ctypes.CDLL(str(path))
-    _library.hot_advance.argtypes = [POINTER(Plan), c_long, c_long, c_void_p, c_void_p,
-                                     POINTER(c_long), POINTER(c_double), POINTER(Failure)]
-    _library.hot_advance.restype = c_int
+    path = compiled("hotloop")
+    _library = None if path is None else ctypes.CDLL(str(path))
+    if _library is not None:
+        _library.hot_advance.argtypes = [POINTER(Plan), c_long, c_long, c_void_p, c_void_p,
+                                         POINTER(c_long), POINTER(c_double),
+                                         POINTER(Failure)]
+        _library.hot_advance.restype = c_int
     return _library
 
 

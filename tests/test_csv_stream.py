@@ -86,3 +86,33 @@ def test_auv_fmi_run_says_when_the_results_writer_fails(paper_ssd, tmp_path, mon
     said = capsys.readouterr().err
     assert f"auv-fmi run: {out / 'results.csv'}: the results writer failed" in said
     assert "Traceback" not in said
+
+
+def test_the_c_formatter_writes_what_repr_writes(tmp_path):
+    """master/csv_format.c (PyOS_double_to_string, as repr) against the repr() writer, on
+    the special values and 20000 random doubles of every magnitude."""
+    import struct
+    import subprocess
+    import sys
+
+    from master import csv_stream
+    from master.compiled import compiled
+
+    formatter = compiled("csv_format")
+    if formatter is None:
+        pytest.skip("no C compiler for master/csv_format.c")
+    generator = random.Random(11)
+    values = SPECIAL + [generator.uniform(-1, 1) * 10.0 ** generator.randint(-320, 308)
+                        for _ in range(20000)] + [float(k) for k in range(-5, 5)]
+    values += [0.0] * (-len(values) % 3)
+    block = len(values).to_bytes(csv_stream.HEADER, "little") + struct.pack(
+        f"{len(values)}d", *values)
+    texts = []
+    for how in (str(formatter), ""):
+        path = tmp_path / f"out{bool(how)}.csv"
+        path.write_text("")
+        subprocess.run([sys.executable, "-I", "-S", csv_stream.__file__, str(path), "3", how],
+                       input=block, check=True)
+        texts.append(path.read_bytes())
+    assert texts[0] == texts[1]
+    assert texts[0].startswith(b"0.1,1e-05,1e+16\n-0.0,3.0,nan\ninf,-inf,5e-324\n")
