@@ -2,7 +2,7 @@
  * The master's macro steps in C, for systems of native FMI 2.0 FMUs (master.hotloop).
  *
  * One call advances a chunk of macro steps exactly as master.simulation.Simulation.advance
- * does (single rate, Gauss-Seidel in the plan's order or Jacobi): per component its
+ * does (Gauss-Seidel in the plan's order or Jacobi, multi-rate): per component its
  * connected inputs are set (each the source's value times factor plus offset for Real,
  * copied for Integer and Boolean, further terms added), fmi2DoStep, its outputs read
  * (each Real must be finite); then the recorded values of the row. The value arrays are
@@ -58,6 +58,8 @@ typedef struct {
     int step_code;
     int first_write, n_writes;  /* hot_write indexes */
     int first_read, n_reads;    /* hot_buffer indexes */
+    int every;                  /* steps at t_k for k a multiple of every, over [t_k, t_k+every] */
+    double fixed;               /* > 0: the step it always gets (it cannot vary its step) */
 } hot_component;
 
 typedef struct {
@@ -90,6 +92,7 @@ typedef struct {
     int buffer;      /* the buffer of a read or write */
     int status;      /* the FMI status (WHAT_NONFINITE: the value's index in the buffer) */
     double time;
+    double h;        /* of a failed step */
 } hot_failure;
 
 static void mark(const hot_plan *p, int code, double time)
@@ -152,8 +155,9 @@ static int read_outputs(const hot_plan *p, const hot_component *c, double t, int
 }
 
 static int fail(hot_failure *f, long k, int component, int what, int buffer, int status,
-                double time)
+                double time, double h)
 {
+    f->h = h;
     f->step = k;
     f->component = component;
     f->what = what;
@@ -169,9 +173,9 @@ static int fail(hot_failure *f, long k, int component, int what, int buffer, int
         int buffer_ = -1, index_ = 0;                                               \
         int status_ = read_outputs(p, &p->components[i], when, &buffer_, &index_);  \
         if (status_ < 0)                                                            \
-            return fail(failure, k, i, WHAT_NONFINITE, buffer_, index_, when);      \
+            return fail(failure, k, i, WHAT_NONFINITE, buffer_, index_, when, 0.0);      \
         if (status_)                                                                \
-            return fail(failure, k, i, WHAT_READ, buffer_, status_, when);          \
+            return fail(failure, k, i, WHAT_READ, buffer_, status_, when, 0.0);          \
     } while (0)
 
 #define WRITE(i, when)                                                              \
@@ -179,7 +183,7 @@ static int fail(hot_failure *f, long k, int component, int what, int buffer, int
         int buffer_ = -1;                                                           \
         int status_ = write_inputs(p, &p->components[i], when, &buffer_);           \
         if (status_)                                                                \
-            return fail(failure, k, i, WHAT_WRITE, buffer_, status_, when);         \
+            return fail(failure, k, i, WHAT_WRITE, buffer_, status_, when, 0.0);         \
     } while (0)
 
 /* Where the next row goes: in rows, or in the shared ring once the parent has room. */
@@ -206,10 +210,14 @@ static void row_done(const hot_plan *p)
 }
 
 /*
- * Macro steps first .. last - 1; times[k - first] is t_k (times has last - first + 1
- * values). Rows (t, recorded values ...) go to rows (or to the ring); *n_rows says how
- * many, *last_time the time of the last. Returns 0, or 1 with *failure filled in (the
- * rows recorded before it are in rows, or in the ring).
+ * Macro steps first .. last - 1; times[k - first] is t_k (times has last - first + 1 +
+ * the largest `every` values). Rows (t, recorded values ...) go to rows (or to the
+ * ring); *n_rows says how many, *last_time the time of the last. Returns 0, or 1 with
+ * *failure filled in (the rows recorded before it are in rows, or in the ring).
+ *
+ * As Simulation._multi_rate (and, every component stepping every step, as advance):
+ * a component due at k gets its inputs just before its step; Gauss-Seidel reads its
+ * outputs right after it, Jacobi when the run reaches the end of its step.
  */
 int hot_advance(const hot_plan *p, long first, long last, const double *times,
                 double *rows, long *n_rows, double *last_time, hot_failure *failure)
@@ -217,25 +225,30 @@ int hot_advance(const hot_plan *p, long first, long last, const double *times,
     const int n = p->n_components;
     *n_rows = 0;
     for (long k = first; k < last; k++) {
-        const double t = times[k - first], t_next = times[k - first + 1];
-        const double h = t_next - t;
+        const double *at = times + (k - first);
+        const double t = at[0], t_next = at[1];
         if (p->jacobi)
             for (int i = 0; i < n; i++)
-                WRITE(i, t);
+                if (k % p->components[i].every == 0)
+                    WRITE(i, t);
         for (int i = 0; i < n; i++) {
             const hot_component *c = &p->components[i];
+            if (k % c->every)
+                continue;
             if (!p->jacobi)
                 WRITE(i, t);
+            const double h = c->fixed > 0 ? c->fixed : at[c->every] - t;
             mark(p, c->step_code, t);
             int status = ((do_step_t)c->do_step)(c->instance, t, h, 1);
             if (status > FMI2_WARNING)
-                return fail(failure, k, i, WHAT_STEP, -1, status, t);
+                return fail(failure, k, i, WHAT_STEP, -1, status, t, h);
             if (!p->jacobi)
-                READ(i, t_next);
+                READ(i, at[c->every]);
         }
         if (p->jacobi)
             for (int i = 0; i < n; i++)
-                READ(i, t_next);
+                if ((k + 1) % p->components[i].every == 0)
+                    READ(i, t_next);
         if ((k + 1) % p->output_every == 0) {
             double *row = next_row(p, rows, *n_rows);
             row[0] = t_next;

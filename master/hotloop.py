@@ -1,8 +1,9 @@
 """The macro steps in C for systems of native FMI 2.0 FMUs (master/hotloop.c).
 
 :meth:`master.simulation.Simulation.advance` hands its steps to :class:`HotLoop` when
-every component is a native FMI 2.0 FMU (no pythonfmu slave, no FMI 1.0 or 3.0), all
-share one communication step, no input series or progress callback is given, and every
+every component is a native FMI 2.0 FMU (no pythonfmu slave, no FMI 1.0 or 3.0; one
+communication step or several, multi-rate), no input series or progress callback is
+given, and every
 connected and recorded variable is Real, Integer, Enumeration or Boolean without a value
 map. The C routine runs chunks of :data:`CHUNK` steps calling the FMUs' own functions on
 the Python buffers' arrays; Python records each chunk's rows and turns a failure into the
@@ -51,7 +52,7 @@ class Write(Structure):
 class Component(Structure):
     _fields_ = [("do_step", c_void_p), ("instance", c_void_p), ("step_code", c_int),
                 ("first_write", c_int), ("n_writes", c_int), ("first_read", c_int),
-                ("n_reads", c_int)]
+                ("n_reads", c_int), ("every", c_int), ("fixed", c_double)]
 
 
 class Recorded(Structure):
@@ -68,7 +69,7 @@ class Plan(Structure):
 
 class Failure(Structure):
     _fields_ = [("step", c_long), ("component", c_int), ("what", c_int), ("buffer", c_int),
-                ("status", c_int), ("time", c_double)]
+                ("status", c_int), ("time", c_double), ("h", c_double)]
 
 
 _library: ctypes.CDLL | bool | None = False  # False: not looked for yet
@@ -103,15 +104,11 @@ def why_not(simulation, progress, plain: type) -> str | None:
     if simulation.inputs is not None:
         return "input series"
     s = simulation.settings
-    if s.ratios:
-        return "components with their own step"
     for name, slave in simulation.slaves.items():
         if type(slave) is not plain:
             return f"component {name} is not an FMI 2.0 FMU"
         if slave.pythonfmu:
             return f"component {name} is a Python FMU"
-        if not slave.description.coSimulation.canHandleVariableCommunicationStepSize:
-            return f"component {name} needs a fixed step"
     for name, buffers in simulation.reads.items():
         if any(b.kind not in REAL + INT for b in buffers):
             return f"component {name} has outputs of a type the C loop does not pass"
@@ -150,6 +147,8 @@ class HotLoop:
             self.buffer_objects.append((buffer, what))
             return len(buffers) - 1
 
+        ratio = {name: (n, value) for name, n, value in s.ratios}
+        self.longest = max([n for n, _ in ratio.values()], default=1)
         for name in self.order:
             slave = simulation.slaves[name]
             first_write = len(writes)
@@ -166,12 +165,14 @@ class HotLoop:
             for buffer in simulation.reads[name]:
                 add_buffer(slave, buffer, False)
             component = slave.fmu.component
+            every, value = ratio.get(name, (1, s.step))
+            variable = slave.description.coSimulation.canHandleVariableCommunicationStepSize
             components.append(Component(
                 _address(slave.fmu.dll.fmi2DoStep),
                 component.value if isinstance(component, c_void_p) else component,
                 slave.code("fmi2DoStep") if crumb is not None else 0,
                 first_write, len(writes) - first_write, first_read,
-                len(buffers) - first_read))
+                len(buffers) - first_read, every, 0.0 if variable else value))
         recorded = []
         for buffer, index in simulation.record_from:
             size = ctypes.sizeof(buffer.values._type_)
@@ -223,7 +224,8 @@ class HotLoop:
         self._into_ring(recorder)
         for begin in range(first, last, CHUNK):
             end = min(last, begin + CHUNK)
-            times = _times(begin, end, s.start_time, s.step, communication_time)
+            times = _times(begin, end + self.longest, s.start_time, s.step,
+                           communication_time)
             failed = run(ctypes.byref(self.plan), begin, end, times.ctypes.data,
                          self.rows.ctypes.data, ctypes.byref(self.n_rows),
                          ctypes.byref(self.last_time), ctypes.byref(self.failure))
@@ -233,21 +235,20 @@ class HotLoop:
             elif recorder is not None and self.n_rows.value:
                 _record(recorder, self.rows[: self.n_rows.value], self.kinds)
             if failed:
-                self._raise(recorder, times, begin)
+                self._raise(recorder)
             if simulation.stop_requested:
-                raise Interrupted(f"interrupted at t = {times[-1]:.6g} s, after {end} of "
-                                  f"{s.steps} steps", float(times[-1]))
+                reached = float(times[end - begin])
+                raise Interrupted(f"interrupted at t = {reached:.6g} s, after {end} of "
+                                  f"{s.steps} steps", reached)
 
-    def _raise(self, recorder, times: np.ndarray, begin: int) -> None:
+    def _raise(self, recorder) -> None:
         """What the Python loop does where the C routine stopped."""
         f, simulation = self.failure, self.simulation
         name = self.order[f.component]
         slave = simulation.slaves[name]
         if f.what == WHAT_STEP:
-            t = float(times[f.step - begin])
-            h = float(times[f.step - begin + 1]) - t
-            error = slave.failed_call("fmi2DoStep", f.status, t)
-            simulation.ended(name, slave.after_failed_step(error, t, h), recorder)
+            error = slave.failed_call("fmi2DoStep", f.status, f.time)
+            simulation.ended(name, slave.after_failed_step(error, f.time, f.h), recorder)
         buffer, what = self.buffer_objects[f.buffer]
         if f.what == WHAT_NONFINITE:
             simulation.refuse_nonfinite(name, buffer, f.time)

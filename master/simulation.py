@@ -488,8 +488,6 @@ class Simulation:
         s = self.settings
         fixed = [n for n, slave in self.slaves.items()
                  if not slave.description.coSimulation.canHandleVariableCommunicationStepSize]
-        if s.ratios or fixed:
-            return self._multi_rate(recorder, first, last, progress)
         self.hot_loop = hotloop.why_not(self, progress, Slave) is None
         if self.hot_loop:  # native FMI 2.0 FMUs: the same steps in C (master.hotloop)
             hot = hotloop.HotLoop(self)
@@ -497,6 +495,8 @@ class Simulation:
                 return hot.advance(recorder, first, last)
             finally:
                 hot.release()
+        if s.ratios or fixed:
+            return self._multi_rate(recorder, first, last, progress)
         order = self.order
         steps = [self.slaves[n] for n in order]
         jacobi = s.algorithm == "jacobi"

@@ -1,5 +1,6 @@
 """master.hotloop: the macro steps in C give the same bits as the Python loop (the
-reference) on every system that qualifies, both algorithms, connections with a linear
+reference) on every system that qualifies, both algorithms, multi-rate and an FMU that
+cannot vary its step, connections with a linear
 transformation, sums, Integer, Enumeration and Boolean connections, an FMU that ends the
 simulation; a failed step, a NaN output and Ctrl-C end the run with the messages of the
 Python loop; and what does not qualify falls back to the Python loop."""
@@ -16,6 +17,7 @@ from master.errors import Interrupted, SimulationError
 from master.recorder import Recorder
 from master.slaves import Slave
 from tests.fmu_tools import component, write_system
+from tests.test_multirate import clocked
 from tests.test_osp import RECORD, SUM_SYSTEM, osp
 
 pytestmark = pytest.mark.skipif(not have_c_toolchain() or hotloop.library() is None,
@@ -28,7 +30,8 @@ ROOT = Path(__file__).resolve().parent.parent
 def lab(tmp_path_factory) -> Path:
     folder = tmp_path_factory.mktemp("hotloop")
     for name, source in (("Crasher", "crasher_c"), ("Integrator", "integrator_c"),
-                         ("Stopper", "stopper_c"), ("AllTypes", "alltypes_c")):
+                         ("Stopper", "stopper_c"), ("AllTypes", "alltypes_c"),
+                         ("StepProbe", "stepprobe_c")):
         build_c_fmu(name, DATA / source, folder)
     return folder
 
@@ -87,6 +90,22 @@ def test_transformations_and_sums_give_the_same_bits(lab, monkeypatch, tmp_path,
                       stop_time=0.5, record=[*RECORD, "c.r_in", "d.r_in"])
     assert fast.table.tobytes() == slow.table.tobytes()
     assert len(set(fast["c.r_in"])) > 10  # the sum moves with its terms
+
+
+@pytest.mark.parametrize("algorithm", ["gauss-seidel", "jacobi"])
+def test_multi_rate_and_a_fixed_step_fmu_give_the_same_bits(lab, monkeypatch, algorithm):
+    """tests/test_multirate.py's system (StepProbe cannot vary its step) with the probe
+    at 0.03 s and at the base step, and the transformed chain with a and b at their own
+    steps."""
+    for steps in ({"probe": 0.03}, {}):
+        fast, slow = both(clocked(lab, "clocked"), monkeypatch, algorithm=algorithm,
+                          component_steps=steps)
+        assert fast.table.tobytes() == slow.table.tobytes(), steps
+        assert fast["probe.h_min"][-1] == fast["probe.h_max"][-1] == \
+            steps.get("probe", 0.01)
+    fast, slow = both(_transformed(lab), monkeypatch, algorithm=algorithm,
+                      component_steps={"a": 0.03, "b": 0.05})
+    assert fast.table.tobytes() == slow.table.tobytes()
 
 
 def test_integer_enumeration_and_boolean_connections(lab, monkeypatch, tmp_path):
