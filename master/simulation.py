@@ -317,7 +317,8 @@ class Simulation:
     def _read(self, name: str, time: float) -> None:
         for buffer in self.reads[name]:
             values = buffer.read(time)
-            if buffer.kind in FLOATS and not math.isfinite(sum(values)):
+            if buffer.kind in FLOATS and not math.isfinite(sum(values)) and \
+                    not all(map(math.isfinite, values)):  # (finite values may sum to inf)
                 self.refuse_nonfinite(name, buffer, time)
 
     @staticmethod
