@@ -35,9 +35,11 @@ $(THIRD_PARTY)/.fetched: | $(STAMP)
 third-party: $(THIRD_PARTY)/.fetched
 
 # pytest exits 5 when it collected no test; that is a failure here like any non-zero code.
+# -n auto: one pytest-xdist worker per core (TEST_JOBS=1 for one process).
+TEST_JOBS ?= auto
 test: fmus third-party
 	$(BIN)/ruff check .
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n $(TEST_JOBS)
 
 # figures, not pass/fail: see docs/performance.md
 bench: fmus

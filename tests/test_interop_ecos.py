@@ -20,15 +20,21 @@ if not sys.platform.startswith("linux"):
     pytest.skip("ecospy's binary and the status bridge are for Linux", allow_module_level=True)
 
 
+HORIZON = 90.0
+
+
 def test_ecos_tracks_like_our_master(paper_ssd, tmp_path, record_property):
     from auv_fmi.runners.ecos import host_environment, run_ecos
 
     assert not {"LD_PRELOAD", "PYTHONHOME", "PYTHONPATH"} & set(host_environment())
     archive = pack(paper_ssd, tmp_path / "paper.ssp")
-    theirs = run_ecos(archive, 300.0, 0.01)
-    ours = simulate(paper_ssd, algorithm="jacobi")
-    assert len(theirs["time"]) == len(ours.time) == 30001
-    m_theirs, m_ours = tracking_metrics(theirs), tracking_metrics(ours)
+    # 90 s: the approach and 30 s of tracking; what is checked is that ecos runs our FMUs
+    # as our master does (the paper's 300 s are checked in tests/test_paper_system.py)
+    theirs = run_ecos(archive, HORIZON, 0.01)
+    ours = simulate(paper_ssd, algorithm="jacobi", stop_time=HORIZON)
+    assert len(theirs["time"]) == len(ours.time) == 9001
+    window = (60.0, HORIZON)
+    m_theirs, m_ours = tracking_metrics(theirs, window), tracking_metrics(ours, window)
     for key in ("horizontal_max", "horizontal_rms", "depth_max"):
         record_property(f"ecos_{key}", m_theirs[key])
     print(f"\necos: max {m_theirs['horizontal_max']:.5f} m, RMS "

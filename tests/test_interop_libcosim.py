@@ -16,8 +16,11 @@ POSITIONS = ["plant.x", "plant.y", "plant.z"]
 def test_libcosim_equals_our_jacobi_master_at_every_step(paper_ssd, record_property):
     from auv_fmi.runners.libcosim import run_libcosim
 
-    theirs = run_libcosim(paper_ssd, 300.0, 0.01, [*POSITIONS, "controller.tau_u"])
-    ours = simulate(paper_ssd, algorithm="jacobi", record=[*POSITIONS, "controller.tau_u"])
+    # 60 s = 6000 steps compared one by one (approach and tracking); a longer horizon
+    # would only repeat the same calls
+    theirs = run_libcosim(paper_ssd, 60.0, 0.01, [*POSITIONS, "controller.tau_u"])
+    ours = simulate(paper_ssd, algorithm="jacobi", stop_time=60.0,
+                    record=[*POSITIONS, "controller.tau_u"])
     np.testing.assert_array_equal(theirs["time"], ours.time)
     worst = 0.0
     for name in POSITIONS:  # row 0: libcosim's observer has no value before the first step
@@ -25,7 +28,8 @@ def test_libcosim_equals_our_jacobi_master_at_every_step(paper_ssd, record_prope
         scale = np.maximum(1.0, np.abs(ours[name][1:]))
         worst = max(worst, float((difference / scale).max()))
     record_property("max_relative_position_difference", worst)
-    print(f"\nlibcosim vs our Jacobi master, 30000 steps: max |difference| {worst:.3e} "
+    print(f"\nlibcosim vs our Jacobi master, {len(ours.time) - 1} steps: max |difference| "
+          f"{worst:.3e} "
           "(relative to max(1 m, |position|))")
     assert worst <= 1e-9
     assert np.abs(theirs["plant.x"][1:] - ours["plant.x"][1:]).max() <= 1e-9
