@@ -32,7 +32,11 @@ def test_ecos_tracks_like_our_master(paper_ssd, tmp_path, record_property):
     # as our master does (the paper's 300 s are checked in tests/test_paper_system.py)
     theirs = run_ecos(archive, HORIZON, 0.01)
     ours = simulate(paper_ssd, algorithm="jacobi", stop_time=HORIZON)
-    assert len(theirs["time"]) == len(ours.time) == 9001
+    # ecos ends at the last point before the stop time that its summed clock reaches (at
+    # 90 s: 89.99 s; at 300 s: 300 s): compare the points both have
+    n = len(theirs["time"])
+    assert len(ours.time) == 9001 and n >= 9000
+    np.testing.assert_allclose(theirs["time"], ours.time[:n], rtol=0, atol=1e-9)
     window = (60.0, HORIZON)
     m_theirs, m_ours = tracking_metrics(theirs, window), tracking_metrics(ours, window)
     for key in ("horizontal_max", "horizontal_rms", "depth_max"):
@@ -44,5 +48,5 @@ def test_ecos_tracks_like_our_master(paper_ssd, tmp_path, record_property):
     assert m_theirs["horizontal_max"] <= 0.01 and m_theirs["depth_max"] <= 0.001
     assert abs(m_theirs["horizontal_max"] - m_ours["horizontal_max"]) <= 1e-4
     assert abs(m_theirs["horizontal_rms"] - m_ours["horizontal_rms"]) <= 1e-4
-    late = ours.time >= 60.0
-    assert np.abs(theirs["plant.x"][late] - ours["plant.x"][late]).max() <= 1e-3
+    late = ours.time[:n] >= 60.0
+    assert np.abs(theirs["plant.x"][late] - ours["plant.x"][:n][late]).max() <= 1e-3
