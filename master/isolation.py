@@ -107,25 +107,6 @@ class RingRecorder:
         head[WRITTEN] = k + 1
         self.last_time = time_
 
-    def record_block(self, rows) -> None:
-        """Rows of float64 values at once (master.hotloop; every column Real)."""
-        crumb, head, memory = self.crumb, self.crumb.head, self._memory
-        size, done = self._row.size, 0
-        while done < len(rows):
-            k = self.count
-            while k - head[CONSUMED] >= crumb.rows:
-                time.sleep(0.0005)
-            start = k % crumb.rows
-            free = crumb.rows - int(k - head[CONSUMED])
-            n = min(len(rows) - done, free, crumb.rows - start)
-            memory[RING_OFFSET + start * size: RING_OFFSET + (start + n) * size] = \
-                rows[done: done + n].tobytes()
-            done += n
-            self.count = k + n
-            head[WRITTEN] = k + n
-        if len(rows):
-            self.last_time = float(rows[-1, 0])
-
     def _into_heap(self, time_: float, values: list) -> list:
         """The row with each String and Binary value's bytes written to the heap and
         replaced by their length, and where they start appended."""
