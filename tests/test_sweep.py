@@ -28,6 +28,10 @@ def same(a: float, b: float) -> bool:
 
 
 def test_a_sweep_gives_what_auv_fmi_run_gives_one_by_one(paper_ssd, tmp_path):
+    """On the native system (the sweep's plumbing is what is checked, at a tenth of the
+    pythonfmu system's cost; test_systems_are_compared_on_the_same_parameter_sets sweeps
+    the pythonfmu one)."""
+    paper_ssd = paper_ssd.with_name("paper_native.ssd")
     done = auv_fmi("sweep", str(paper_ssd), "--samples", "3", *VARY, "--seed", "11",
                    "--stop-time", "70", "--workers", "2", "--out", "sweep", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
