@@ -225,17 +225,19 @@ def paper_fmi3(paper_ssd):
 
 def test_the_paper_system_with_the_fmi3_plant_equals_the_fmi2_one(paper_ssd, paper_fmi3,
                                                                    capsys):
-    ours = simulate(paper_fmi3)
-    reference = simulate(paper_ssd)
+    # 100 s (approach and 40 s of tracking) step by step: the same model code in both
+    ours = simulate(paper_fmi3, stop_time=100.0)
+    reference = simulate(paper_ssd, stop_time=100.0)
     difference = max(np.abs(ours[f"plant.{n}"] - reference[f"plant.{n}"]).max()
                      for n in ("x", "y", "z"))
-    m3, m2 = tracking_metrics(ours), tracking_metrics(reference)
+    window = (60.0, 100.0)
+    m3, m2 = tracking_metrics(ours, window), tracking_metrics(reference, window)
     with capsys.disabled():
         print(f"\npaper_fmi3.ssd: max {m3['horizontal_max']:.6f} m, RMS "
               f"{m3['horizontal_rms']:.6f} m, depth {m3['depth_max']:.6f} m; paper.ssd: max "
               f"{m2['horizontal_max']:.6f} m, RMS {m2['horizontal_rms']:.6f} m, depth "
               f"{m2['depth_max']:.6f} m; max position difference {difference:.3e} m")
-    assert difference <= 1e-9
+    assert len(ours.time) == 10001 and difference == 0.0  # bit for bit (docs/master.md)
 
 
 def test_fmi3_state_is_saved_and_restored(paper_fmi3):
