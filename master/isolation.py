@@ -256,10 +256,11 @@ class _Interrupts:
         return False
 
 
-def _take_rows(crumb: Crumb, recorder, layout: Layout) -> None:
-    """Move the rows the child wrote since the last look into ``recorder``."""
+def _take_rows(crumb: Crumb, recorder, layout: Layout) -> int:
+    """Move the rows the child wrote since the last look into ``recorder``; how many."""
     head = crumb.head
     first, last = int(head[CONSUMED]), int(head[WRITTEN])
+    moved = last - first
     size, rows, in_heap = layout.row.size, crumb.rows, layout.in_heap
     while first < last:  # the rows in one stretch of the ring, then after it wraps
         start = first % rows
@@ -282,6 +283,7 @@ def _take_rows(crumb: Crumb, recorder, layout: Layout) -> None:
                 recorder.record(row[0], row[1:])
         first += n
         head[CONSUMED] = first
+    return moved
 
 
 def run_isolated(runner, bindings: dict, recorder, series, progress,
@@ -337,7 +339,10 @@ def _watch(pid: int, crumb: Crumb, fd: int, recorder, layout: Layout, timeout,
     delay = POLL[0]
     killed = None
     while True:
-        _take_rows(crumb, recorder, layout)
+        # rows that came mean the child is not stuck in a call: while the parent was
+        # busy with them (a results file slower than the run) the child may have waited
+        # for room in the ring, which is no FMU's time
+        moved = _take_rows(crumb, recorder, layout)
         while True:
             try:
                 chunk = os.read(fd, 1 << 16)
@@ -351,7 +356,7 @@ def _watch(pid: int, crumb: Crumb, fd: int, recorder, layout: Layout, timeout,
             break
         now = time.monotonic()
         mark = crumb.memory[:16]  # the call's code and time, as bytes (NaN != NaN)
-        if mark != seen:
+        if mark != seen or moved:
             seen, since, delay = mark, now, POLL[0]
         if killed is None:
             if call_timeout is not None and now - since > call_timeout:
