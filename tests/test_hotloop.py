@@ -198,3 +198,16 @@ def test_every_system_in_systems_runs_in_c_or_says_why_not(paper_ssd, monkeypatc
     assert in_c == {"paper_native.ssd"}
     assert in_python == {"paper.ssd", "paper_cplant.ssd", "paper_lospid.ssd",
                          "paper_fmi3.ssd", "realistic.ssd", "realistic_lospid.ssd"}
+
+
+def test_master_hot_loop_0_in_the_environment_turns_it_off():
+    import os
+    import subprocess
+    import sys
+
+    code = "from master import hotloop; print(hotloop.ENABLED)"
+    for value, printed in (("0", "False"), ("1", "True")):
+        done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                              env=os.environ | {"MASTER_HOT_LOOP": value}, cwd=ROOT,
+                              check=True)
+        assert done.stdout.strip() == printed
