@@ -25,7 +25,7 @@ from ctypes import POINTER, Structure, c_double, c_int, c_long, c_size_t, c_void
 import numpy as np
 
 from master.compiled import compiled
-from master.errors import Interrupted, SimulationError
+from master.errors import Interrupted
 
 CHUNK = 1024
 ENABLED = os.environ.get("MASTER_HOT_LOOP", "1") != "0"
@@ -94,6 +94,12 @@ def _address(function) -> int:
     return ctypes.cast(function, c_void_p).value
 
 
+def _instance(slave) -> int:
+    """The fmi2Component of ``slave`` as an address (fmpy keeps an int or a c_void_p)."""
+    component = slave.fmu.component
+    return component.value if isinstance(component, c_void_p) else component
+
+
 def why_not(simulation, progress, plain: type) -> str | None:
     """Why ``simulation`` cannot use the hot loop (None: it can). ``plain``: the FMI 2.0
     Slave class (a subclass is another FMI version)."""
@@ -139,9 +145,7 @@ class HotLoop:
                                f"{slave.access[kind]}")
             what = f"fmi2{'Set' if setter else 'Get'}{kind}"
             code = slave.code(what) if crumb is not None else 0
-            buffers.append(Buffer(_address(function), slave.fmu.component.value
-                                  if isinstance(slave.fmu.component, c_void_p)
-                                  else slave.fmu.component,
+            buffers.append(Buffer(_address(function), _instance(slave),
                                   ctypes.addressof(buffer.refs), buffer.size,
                                   ctypes.addressof(buffer.values), kind in REAL, code))
             self.buffer_objects.append((buffer, what))
@@ -164,12 +168,10 @@ class HotLoop:
             first_read = len(buffers)
             for buffer in simulation.reads[name]:
                 add_buffer(slave, buffer, False)
-            component = slave.fmu.component
             every, value = ratio.get(name, (1, s.step))
             variable = slave.description.coSimulation.canHandleVariableCommunicationStepSize
             components.append(Component(
-                _address(slave.fmu.dll.fmi2DoStep),
-                component.value if isinstance(component, c_void_p) else component,
+                _address(slave.fmu.dll.fmi2DoStep), _instance(slave),
                 slave.code("fmi2DoStep") if crumb is not None else 0,
                 first_write, len(writes) - first_write, first_read,
                 len(buffers) - first_read, every, 0.0 if variable else value))
@@ -217,15 +219,14 @@ class HotLoop:
 
     def advance(self, recorder, first: int, last: int) -> None:
         """Macro steps ``first`` .. ``last - 1``, as Simulation.advance."""
-        from master.simulation import communication_time
+        from master.simulation import communication_times
 
         simulation, s = self.simulation, self.simulation.settings
         run = library().hot_advance
         self._into_ring(recorder)
         for begin in range(first, last, CHUNK):
             end = min(last, begin + CHUNK)
-            times = _times(begin, end + self.longest, s.start_time, s.step,
-                           communication_time)
+            times = communication_times(begin, end + self.longest, s.start_time, s.step)
             failed = run(ctypes.byref(self.plan), begin, end, times.ctypes.data,
                          self.rows.ctypes.data, ctypes.byref(self.n_rows),
                          ctypes.byref(self.last_time), ctypes.byref(self.failure))
@@ -255,16 +256,6 @@ class HotLoop:
         raise slave.failed_call(what, f.status, f.time)
 
 
-def _times(begin: int, end: int, start: float, step: float, communication_time
-           ) -> np.ndarray:
-    """t_begin .. t_end as master.simulation.communication_time computes each."""
-    start_ns, step_ns = round(start * 1e9), round(step * 1e9)
-    if start_ns / 1e9 == start and step_ns / 1e9 == step and \
-            abs(start_ns) + end * abs(step_ns) < 2**53:
-        return (start_ns + np.arange(begin, end + 1, dtype=np.int64) * step_ns) / 1e9
-    return np.array([communication_time(k, start, step) for k in range(begin, end + 1)])
-
-
 def _record(recorder, rows: np.ndarray, kinds: list[str]) -> None:
     block = getattr(recorder, "record_block", None)
     if block is not None and all(kind in REAL for kind in kinds):
@@ -276,4 +267,4 @@ def _record(recorder, rows: np.ndarray, kinds: list[str]) -> None:
         recorder.record(row[0], [f(v) for f, v in zip(convert, row[1:])])
 
 
-__all__ = ["HotLoop", "SimulationError", "library", "why_not"]
+__all__ = ["HotLoop", "library", "why_not"]

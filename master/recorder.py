@@ -122,9 +122,7 @@ class Recorder:
                     else ("" if value is None else str(value))
         if self.table is not None:
             if self.count == len(self.table):
-                grown = np.zeros(2 * len(self.table), self.dtype)
-                grown[: self.count] = self.table
-                self.table = grown
+                self._grow(1)
             self.table[self.count] = (time, *values)
         if self._stream is not None:
             self._send(time, values)
@@ -150,17 +148,12 @@ class Recorder:
         same table and file as :meth:`record` row by row, without a Python call per row."""
         n = len(rows)
         if self.table is not None:
-            while self.count + n > len(self.table):
-                grown = np.zeros(2 * len(self.table), self.dtype)
-                grown[: self.count] = self.table
-                self.table = grown
+            self._grow(n)
             self.table.view(np.float64).reshape(len(self.table), -1)[
                 self.count: self.count + n] = rows
         if self._stream is not None:
-            block = self._stream.block
-            block.frombytes(np.ascontiguousarray(rows).tobytes())
-            if len(block) >= FLUSH_ROWS * (len(self.names) + 1):
-                self._stream.send()
+            self._stream.block.frombytes(np.ascontiguousarray(rows).tobytes())
+            self._send_if_full()
         elif self._file is not None:
             self._lines.extend(",".join(map(repr, row)) for row in rows.tolist())
             if len(self._lines) >= FLUSH_ROWS:
@@ -169,12 +162,22 @@ class Recorder:
             self.count += n
             self.last_time = float(rows[-1, 0])
 
+    def _grow(self, n: int) -> None:
+        """Double the table until ``n`` more rows fit."""
+        while self.count + n > len(self.table):
+            grown = np.zeros(2 * len(self.table), self.dtype)
+            grown[: self.count] = self.table
+            self.table = grown
+
     def _send(self, time: float, values: list) -> None:
         """A row to the child writer, which gets FLUSH_ROWS rows at a time."""
         block = self._stream.block
         block.append(time)
         block.extend(values)
-        if len(block) >= FLUSH_ROWS * (len(self.names) + 1):
+        self._send_if_full()
+
+    def _send_if_full(self) -> None:
+        if len(self._stream.block) >= FLUSH_ROWS * (len(self.names) + 1):
             self._stream.send()
 
     def flush(self) -> None:
