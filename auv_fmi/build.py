@@ -88,13 +88,20 @@ STATE_OPTIONS = ("--handle-state", "--serialize-state")
 #: compiled with fmpy.build.build_platform_binary when a compiler is present.
 C_FMUS = {"AUVPlantC": ROOT / "plant_fmu" / "c", "AUVPlantC3": ROOT / "plant_fmu" / "c3",
           "ARCControllerC": ROOT / "controller_fmu" / "c",
-          "HelixReferenceC": ROOT / "reference_fmu" / "c"}
+          "HelixReferenceC": ROOT / "reference_fmu" / "c",
+          # the realistic loop's C twins (docs/realism.md, docs/native.md)
+          "NavigationSensorsC": ROOT / "sensors_fmu" / "c",
+          "ThrustersC": ROOT / "thruster_fmu" / "c",
+          "OceanCurrentC": ROOT / "current_fmu" / "c",
+          "NavigationFilterC": ROOT / "navigation_fmu" / "c"}
 
 #: Headers shared by several C FMUs, copied into sources/ before building (and shipped
 #: there, as the sources of the FMU).
 C_SHARED = (ROOT / "plant_fmu" / "c" / "sources" / "auvplant_model.h",
+            ROOT / "thruster_fmu" / "c" / "sources" / "thrusters_model.h",
             COMMON / "fmi2_unsupported.h", COMMON / "fmi3_unsupported.h",
-            COMMON / "fmi2_cosim.h", COMMON / "pyrepr.h")
+            COMMON / "fmi2_cosim.h", COMMON / "pyrepr.h", COMMON / "noise.h",
+            COMMON / "checks.h")
 
 
 def fmi_version(source: Path) -> str:

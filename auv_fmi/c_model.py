@@ -18,7 +18,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from lxml import etree
-from pythonfmu import Boolean
+from pythonfmu import Boolean, Integer
 
 from auv_fmi.units import add_units
 
@@ -35,6 +35,8 @@ class CModel:
     header: str  # the variables header in sources/
     sources: tuple[str, ...]  # the C files to compile
     description: str
+    parameters: str | None = None  # "module:Class" of the core's parameter dataclass,
+    # whose checks the header lists (parameter_checks); the controller's are its own
 
     def instance(self):
         module, name = self.slave.split(":")
@@ -52,6 +54,31 @@ MODELS = {
         ROOT / "reference_fmu" / "c", "helixreference_variables.h", ("helixreference.c",),
         "Helical reference trajectory and its first three derivatives, in C (same as "
         "HelixReference)"),
+    # the realistic loop (docs/realism.md)
+    "NavigationSensorsC": CModel(
+        "NavigationSensorsC", "sensors_fmu.slave_navigationsensors:NavigationSensors",
+        ROOT / "sensors_fmu" / "c", "navigationsensors_variables.h",
+        ("navigationsensors.c",),
+        "Navigation sensors of an AUV: noise, bias, sample and hold, latency, position-fix "
+        "dropouts, in C (same as NavigationSensors, the same random numbers)",
+        "sensors_fmu.core:SensorParameters"),
+    "ThrustersC": CModel(
+        "ThrustersC", "thruster_fmu.slave_thrusters:Thrusters", ROOT / "thruster_fmu" / "c",
+        "thrusters_variables.h", ("thrusters.c",),
+        "Thruster dynamics: first-order lag, amplitude and rate limits, dead zone, in C "
+        "(same as Thrusters)", "thruster_fmu.core:ThrusterParameters"),
+    "OceanCurrentC": CModel(
+        "OceanCurrentC", "current_fmu.slave_oceancurrent:OceanCurrent",
+        ROOT / "current_fmu" / "c", "oceancurrent_variables.h", ("oceancurrent.c",),
+        "Ocean current as bounded first-order Gauss-Markov processes (Fossen), in C (same "
+        "as OceanCurrent, the same random numbers)", "current_fmu.core:CurrentParameters"),
+    "NavigationFilterC": CModel(
+        "NavigationFilterC", "navigation_fmu.slave_navigationfilter:NavigationFilter",
+        ROOT / "navigation_fmu" / "c", "navigationfilter_variables.h",
+        ("navigationfilter.c",),
+        "Navigation filter: EKF fusing position fix, depth, heading, gyro, DVL and "
+        "accelerometers with the vehicle model, in C (same as NavigationFilter)",
+        "navigation_fmu.core:NavigationParameters"),
 }
 
 
@@ -134,8 +161,22 @@ def variables_header(model: CModel, guid: str) -> str:
     lines += ["};", "", "static const unsigned char IS_BOOLEAN[N_VARIABLES] = {"]
     lines += [f"    {int(isinstance(v, Boolean))}, /* {v.name} */" for v in variables]
     lines += ["};"]
+    if any(isinstance(v, Integer) for v in variables):
+        lines += ["", "#define MODEL_HAS_INTEGERS",
+                  "static const unsigned char IS_INTEGER[N_VARIABLES] = {"]
+        lines += [f"    {int(isinstance(v, Integer))}, /* {v.name} */" for v in variables]
+        lines += ["};"]
     checks = parameter_checks(model)
-    if checks:
+    if checks and model.parameters is not None:
+        lines += ["", "/* parameter checks of the Python core (fmu_common/validate.py), in "
+                  "its order,", " * which is that of the value references: CHECK_FINITE, "
+                  "CHECK_NONNEGATIVE (>= 0),", " * CHECK_POSITIVE (> 0), CHECK_NONE (Boolean,"
+                  " Integer) */",
+                  "enum { CHECK_NONE, CHECK_FINITE, CHECK_NONNEGATIVE, CHECK_POSITIVE };",
+                  "static const unsigned char CHECK[N_VARIABLES] = {"]
+        lines += [f"    {checks.get(v.name, 'CHECK_NONE')}, /* {v.name} */" for v in variables]
+        lines += ["};"]
+    elif checks:
         lines += ["", "/* parameter checks of the Python core, in its order:",
                   " * CHECK_FINITE any sign, CHECK_NONNEGATIVE >= 0 (0: derived or allowed),",
                   " * CHECK_POSITIVE > 0, CHECK_NONE (Booleans) */",
@@ -153,7 +194,10 @@ def variables_header(model: CModel, guid: str) -> str:
 
 
 def parameter_checks(model: CModel) -> dict[str, str]:
-    """name -> C check kind of every parameter of the controller (empty otherwise)."""
+    """name -> C check kind of every Real parameter of the controller (its own table) or
+    of a model with a ``parameters`` class (:func:`probed_checks`); empty otherwise."""
+    if model.parameters is not None:
+        return probed_checks(model.parameters)
     if model.identifier != "ARCControllerC":
         return {}
     from dataclasses import fields
@@ -165,6 +209,54 @@ def parameter_checks(model: CModel) -> dict[str, str]:
              validate.positive: "CHECK_POSITIVE"}
     return {f.name: kinds[value_check(f.name)] for f in fields(ARCParameters)
             if f.name not in BOOLEAN_NAMES}
+
+
+def probed_checks(parameters: str) -> dict[str, str]:
+    """name -> C check kind of every float field of the dataclass ``parameters``
+    ("module:Class"), found by asking the class itself: the strictest of positive (0.0
+    refused), nonnegative (-1.0 refused) and finite (nan refused) whose refusal is
+    fmu_common.validate's message for that field (the cross checks of several fields,
+    "speed_min is above speed_max", are the C FMU's own code). The C FMU runs the checks
+    in value-reference order, which the slaves keep equal to the field order; that the
+    class checks in field order too is asserted here (with every checked field invalid at
+    once, the first is named, then the next ...)."""
+    from dataclasses import fields
+
+    from fmu_common.validate import ParameterError
+
+    module, name = parameters.split(":")
+    cls = getattr(importlib.import_module(module), name)
+    names = [f.name for f in fields(cls) if f.type in (float, "float")]
+    invalid = {"CHECK_POSITIVE": 0.0, "CHECK_NONNEGATIVE": -1.0, "CHECK_FINITE": math.nan}
+    message = {"CHECK_POSITIVE": "= 0.0 must be > 0", "CHECK_NONNEGATIVE":
+               "= -1.0 must be >= 0", "CHECK_FINITE": "= nan is not finite"}
+
+    def refusal(values: dict[str, float]) -> str | None:
+        """The message refusing ``values`` (None: accepted)."""
+        try:
+            cls(**values)
+        except ParameterError as error:
+            return str(error)
+        return None
+
+    def named(values: dict[str, float]) -> str | None:
+        text = refusal(values)
+        return None if text is None else text.split(" = ")[0].removeprefix("parameter ")
+
+    kinds = {}
+    for field in names:
+        for kind, value in invalid.items():
+            if refusal({field: value}) == f"parameter {field} {message[kind]}":
+                kinds[field] = kind
+                break
+    order = list(kinds)
+    while order:
+        first = named({n: invalid[kinds[n]] for n in order})
+        if first != order[0]:
+            raise ValueError(f"{parameters} checks {first} before {order[0]}: not in field "
+                             "order, which the C FMU follows")
+        order.pop(0)
+    return kinds
 
 
 def derived_names() -> tuple[str, ...]:

@@ -1,7 +1,8 @@
 """The realistic loop's system files, written from one description: ``systems/realistic.ssd``
-(ARC) and ``systems/realistic_lospid.ssd`` (LOS + PID as ``controller``), the same
-loop. ``python -m auv_fmi.systems`` rewrites them; tests/test_realistic.py keeps them
-equal to what this module writes.
+(ARC), ``systems/realistic_lospid.ssd`` (LOS + PID as ``controller``) and
+``systems/realistic_native.ssd`` (the C twins of every FMU of realistic.ssd: no Python in
+the loop, for Monte Carlo studies), the same loop. ``python -m auv_fmi.systems`` rewrites
+them; tests/test_realistic.py keeps them equal to what this module writes.
 
 The loop (docs/realism.md): the plant's true state goes to the sensors, their reports to
 the navigation filter, its estimate (under the plant's names) to the controller, the
@@ -57,9 +58,19 @@ def _number(value: float) -> str:
     return repr(float(value))
 
 
-def system_file(name: str, controller: str, bindings: dict[str, float], comment: str) -> str:
-    """The .ssd text of the realistic loop with ``controller`` as the controller's FMU."""
+#: the C twin of each FMU of the loop (docs/native.md)
+NATIVE = {"HelixReference": "HelixReferenceC", "NavigationSensors": "NavigationSensorsC",
+          "NavigationFilter": "NavigationFilterC", "ARCController": "ARCControllerC",
+          "Thrusters": "ThrustersC", "AUVPlant": "AUVPlantC", "OceanCurrent": "OceanCurrentC"}
+
+
+def system_file(name: str, controller: str, bindings: dict[str, float], comment: str,
+                native: bool = False) -> str:
+    """The .ssd text of the realistic loop with ``controller`` as the controller's FMU
+    (``native``: every FMU's C twin)."""
     fmus = dict(COMPONENTS, controller=controller)
+    if native:
+        fmus = {component: NATIVE[fmu] for component, fmu in fmus.items()}
     lines = ['<?xml version="1.0" encoding="UTF-8"?>', f"<!-- {comment}",
              "     Written by auv_fmi.systems (python -m auv_fmi.systems); do not edit. -->",
              f'<ssd:SystemStructureDescription version="1.0" name="{name}"',
@@ -123,6 +134,10 @@ def files() -> dict[Path, str]:
             "realistic_lospid", "LOSPIDController", navigation,
             "The loop of systems/realistic.ssd with LOS + PID as the controller: the "
             "baseline."),
+        ROOT / "systems" / "realistic_native.ssd": system_file(
+            "realistic_native", "ARCController", arc | navigation,
+            "The loop of systems/realistic.ssd with the C twin of every FMU (docs/native.md):"
+            "\n     the same results to round-off, no Python in the loop.", native=True),
     }
 
 

@@ -8,7 +8,8 @@
  *   MODEL_NAME, MODEL_GUID, N_VARIABLES, FIRST_OUTPUT (value references from it on are
  *   outputs, not settable) and NAMES[N_VARIABLES];
  *   IS_BOOLEAN[N_VARIABLES] and MODEL_HAS_BOOLEANS if it has Boolean variables (stored
- *   in r[] as 1 / 0);
+ *   in r[] as 1 / 0), IS_INTEGER[N_VARIABLES] and MODEL_HAS_INTEGERS if it has Integer
+ *   ones (stored in r[] exactly, as every 32-bit integer is a double);
  *   a type Data holding at least: double r[N_VARIABLES] (every variable by value
  *   reference), double start_time, int failed; Data must hold no pointer (it is copied);
  *   static void model_reset(Data *d): every variable at its start value;
@@ -144,15 +145,23 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean noPri
 #else
 #define IS_BOOLEAN_VR(vr) 0
 #endif
+#ifdef MODEL_HAS_INTEGERS
+#define IS_INTEGER_VR(vr) (IS_INTEGER[vr])
+#else
+#define IS_INTEGER_VR(vr) 0
+#endif
 
-/* 0 if value reference vr exists with this type (boolean: 1 for Boolean, 0 for Real),
- * else logged as an error; settable: also refuse the outputs. */
-static int bad_reference(Instance *in, fmi2ValueReference vr, int boolean, int settable)
+enum { TYPE_REAL, TYPE_BOOLEAN, TYPE_INTEGER };
+
+/* 0 if value reference vr exists with this type (TYPE_*), else logged as an error;
+ * settable: also refuse the outputs. */
+static int bad_reference(Instance *in, fmi2ValueReference vr, int type, int settable)
 {
-    const char *type = boolean ? "Boolean" : "Real";
-    if (vr >= N_VARIABLES || IS_BOOLEAN_VR(vr) != boolean) {
+    static const char *const TYPES[] = {"Real", "Boolean", "Integer"};
+    if (vr >= N_VARIABLES || IS_BOOLEAN_VR(vr) != (type == TYPE_BOOLEAN)
+        || IS_INTEGER_VR(vr) != (type == TYPE_INTEGER)) {
         log_message(in, fmi2Error, "%s '%s': no %s variable has value reference %u",
-                    MODEL_NAME, in->instance_name, type, vr);
+                    MODEL_NAME, in->instance_name, TYPES[type], vr);
         return 1;
     }
     if (settable && vr >= FIRST_OUTPUT) {
@@ -168,7 +177,7 @@ fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n,
     Instance *in = (Instance *)c;
     size_t i;
     for (i = 0; i < n; i++) {
-        if (bad_reference(in, vr[i], 0, 0)) return fmi2Error;
+        if (bad_reference(in, vr[i], TYPE_REAL, 0)) return fmi2Error;
         v[i] = in->data.r[vr[i]];
     }
     return fmi2OK;
@@ -179,7 +188,7 @@ fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n,
     Instance *in = (Instance *)c;
     size_t i;
     for (i = 0; i < n; i++) {
-        if (bad_reference(in, vr[i], 0, 1)) return fmi2Error;
+        if (bad_reference(in, vr[i], TYPE_REAL, 1)) return fmi2Error;
         in->data.r[vr[i]] = v[i];
     }
     return fmi2OK;
@@ -191,7 +200,7 @@ fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t
     Instance *in = (Instance *)c;
     size_t i;
     for (i = 0; i < n; i++) {
-        if (bad_reference(in, vr[i], 1, 0)) return fmi2Error;
+        if (bad_reference(in, vr[i], TYPE_BOOLEAN, 0)) return fmi2Error;
         v[i] = in->data.r[vr[i]] != 0.0 ? fmi2True : fmi2False;
     }
     return fmi2OK;
@@ -202,13 +211,39 @@ fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t
     Instance *in = (Instance *)c;
     size_t i;
     for (i = 0; i < n; i++) {
-        if (bad_reference(in, vr[i], 1, 1)) return fmi2Error;
+        if (bad_reference(in, vr[i], TYPE_BOOLEAN, 1)) return fmi2Error;
         in->data.r[vr[i]] = v[i] ? 1.0 : 0.0;
     }
     return fmi2OK;
 }
 #define FMI2_HAS_GetBoolean
 #define FMI2_HAS_SetBoolean
+#endif
+
+#ifdef MODEL_HAS_INTEGERS
+fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Integer v[])
+{
+    Instance *in = (Instance *)c;
+    size_t i;
+    for (i = 0; i < n; i++) {
+        if (bad_reference(in, vr[i], TYPE_INTEGER, 0)) return fmi2Error;
+        v[i] = (fmi2Integer)in->data.r[vr[i]];
+    }
+    return fmi2OK;
+}
+
+fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Integer v[])
+{
+    Instance *in = (Instance *)c;
+    size_t i;
+    for (i = 0; i < n; i++) {
+        if (bad_reference(in, vr[i], TYPE_INTEGER, 1)) return fmi2Error;
+        in->data.r[vr[i]] = (double)v[i];
+    }
+    return fmi2OK;
+}
+#define FMI2_HAS_GetInteger
+#define FMI2_HAS_SetInteger
 #endif
 
 /* FMU state: a copy of Data (which holds no pointer) */
