@@ -142,10 +142,12 @@ def open_loop(fmu: Path, parameters: dict[str, object] | None = None,
 
 
 class CInstance:
-    """A C controller FMU driven call by call (fmpy), inputs in the order of
-    STATE_INPUTS + REFERENCE_INPUTS."""
+    """An FMU (C or pythonfmu) driven call by call (fmpy): ``parameters`` by name (Real,
+    Integer or Boolean), the ``inputs`` (names; default: the controller's, in the order
+    of STATE_INPUTS + REFERENCE_INPUTS) set to ``initial`` before initialisation."""
 
-    def __init__(self, fmu: Path, parameters: dict[str, object]):
+    def __init__(self, fmu: Path, parameters: dict[str, object],
+                 inputs: list[str] | None = None, initial: list[float] | None = None):
         from fmpy import extract, read_model_description
         from fmpy.fmi2 import FMU2Slave
 
@@ -162,18 +164,31 @@ class CInstance:
         for name, value in parameters.items():
             if types[name] == "Boolean":
                 self.slave.setBoolean([self.vr[name]], [bool(value)])
+            elif types[name] == "Integer":
+                self.slave.setInteger([self.vr[name]], [int(value)])
             else:
                 self.slave.setReal([self.vr[name]], [float(value)])
+        names = inputs if inputs is not None else (*STATE_INPUTS, *REFERENCE_INPUTS)
+        self.inputs = [self.vr[n] for n in names]
+        if initial is not None and self.inputs:
+            self.slave.setReal(self.inputs, [float(v) for v in initial])
         self.slave.setupExperiment(startTime=0.0)
         self.slave.enterInitializationMode()
         self.slave.exitInitializationMode()
-        self.inputs = [self.vr[n] for n in (*STATE_INPUTS, *REFERENCE_INPUTS)]
+
+    def outputs(self) -> list[str]:
+        """The names of the FMU's outputs, in value-reference order."""
+        return [v.name for v in self.description.modelVariables if v.causality == "output"]
 
     def step(self, t: float, h: float, inputs: list[float], outputs) -> list[float]:
         """Set the inputs, fmi2DoStep(t, h), return the ``outputs`` by name."""
-        self.slave.setReal(self.inputs, [float(v) for v in inputs])
+        if self.inputs:
+            self.slave.setReal(self.inputs, [float(v) for v in inputs])
         self.slave.doStep(t, h)
-        return self.slave.getReal([self.vr[n] for n in outputs])
+        return self.get(outputs)
+
+    def get(self, names) -> list[float]:
+        return self.slave.getReal([self.vr[n] for n in names])
 
     def __enter__(self) -> CInstance:
         return self
@@ -182,6 +197,31 @@ class CInstance:
         self.slave.terminate()
         self.slave.freeInstance()
         shutil.rmtree(self.unzipped, ignore_errors=True)
+
+
+def lockstep(python_fmu: Path, native_fmu: Path, inputs: dict[str, np.ndarray],
+             step: float, parameters: dict[str, object] | None = None,
+             points: int | None = None) -> dict[str, float]:
+    """The pythonfmu FMU and its C twin fed the same ``inputs`` (name -> one value per
+    communication point, the first before initialisation; an FMU without inputs runs
+    ``points`` points), stepped by ``step`` side by side: the largest difference of each
+    output over the run, after initialisation included."""
+    names = list(inputs)
+    series = (np.column_stack([np.asarray(inputs[n], float) for n in names]) if names
+              else np.zeros((points or 0, 0)))
+    parameters = parameters or {}
+    with CInstance(python_fmu, parameters, names, series[0]) as python, \
+            CInstance(native_fmu, parameters, names, series[0]) as native:
+        outputs = python.outputs()
+        worst = {n: abs(a - b) for n, a, b in zip(outputs, python.get(outputs),
+                                                 native.get(outputs))}
+        for k in range(len(series) - 1):
+            t = k * step
+            wanted = python.step(t, step, series[k], outputs)
+            got = native.step(t, step, series[k], outputs)
+            for name, a, b in zip(outputs, wanted, got):
+                worst[name] = max(worst[name], abs(a - b))
+    return worst
 
 
 def markdown(rows: list[Comparison]) -> str:

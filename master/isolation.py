@@ -32,9 +32,12 @@ import struct
 import threading
 import time
 
+import numpy as np
+
 from master import crumb as crumbs
 from master.crumb import CONSUMED, HEAP_CONSUMED, HEAP_WRITTEN, RING_OFFSET, WRITTEN, Crumb
 from master.errors import ConfigurationError, SimulationError
+from master.recorder import FLOAT64
 from master.simulation import Ending, Simulation, StopOnInterrupt, load_slaves
 
 #: the ring's struct code for each recorded type, which holds its values exactly; a String
@@ -82,6 +85,8 @@ class Layout:
         self.in_heap = [i for i, kind in enumerate(kinds) if kind in IN_HEAP]
         codes = "".join(RING_CODES[kind] for kind in kinds)
         self.row = struct.Struct("=d" + codes + ("Q" if self.in_heap else ""))
+        #: every column a 64-bit Real: a stretch of rows is a float64 array as it lies
+        self.all_real = all(kind in FLOAT64 for kind in kinds)
 
 
 class RingRecorder:
@@ -266,6 +271,12 @@ def _take_rows(crumb: Crumb, recorder, layout: Layout) -> int:
         start = first % rows
         n = min(last - first, rows - start)
         stretch = crumb.memory[RING_OFFSET + start * size: RING_OFFSET + (start + n) * size]
+        block = getattr(recorder, "record_block", None) if layout.all_real else None
+        if block is not None:  # no Python call per row (the recorder copies the rows)
+            block(np.frombuffer(stretch, np.float64).reshape(n, -1))
+            first += n
+            head[CONSUMED] = first
+            continue
         for row in layout.row.iter_unpack(stretch):
             if in_heap:
                 values = list(row[1:])

@@ -38,6 +38,8 @@ class Instance:
         for name, value in values.items():
             if self.variables[name].type == "Boolean":
                 self.slave.setBoolean([self.vr(name)], [bool(value)])
+            elif self.variables[name].type == "Integer":
+                self.slave.setInteger([self.vr(name)], [int(value)])
             else:
                 self.slave.setReal([self.vr(name)], [float(value)])
 

@@ -113,7 +113,7 @@ static void predict(Data *d, double dt)
     static const int COMMAND[3] = {V_tau_u, V_tau_r, V_tau_w};
     double k1[N], k2[N], k3[N], k4[N], Y[N], F[N][N], FF[N][N], Phi[N][N], A[N][N];
     double lag = p[V_thrust_lag];
-    int i, j, k;
+    int i, j, k, nonzeros[N], column[N][N];
     for (i = 0; i < 3; i++) /* the mean thrust over the interval: the inputs, or lagged */
         d->applied[i] = lag == 0.0 ? p[COMMAND[i]]
             : thrust_lag_step(&d->thrust[i], p[COMMAND[i]], lag, 0.0, dt);
@@ -136,16 +136,21 @@ static void predict(Data *d, double dt)
         for (j = 0; j < N; j++) Phi[i][j] = ((i == j ? 1.0 : 0.0) + F[i][j]) + 0.5 * FF[i][j];
     for (i = 0; i < N; i++)
         d->X[i] = d->X[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-    memset(A, 0, sizeof(A)); /* A = Phi P */
-    for (i = 0; i < N; i++)
+    for (i = 0; i < N; i++) { /* Phi's nonzeros, row by row */
+        nonzeros[i] = 0;
         for (k = 0; k < N; k++)
-            if (Phi[i][k] != 0.0)
-                for (j = 0; j < N; j++) A[i][j] += Phi[i][k] * d->P[k][j];
+            if (Phi[i][k] != 0.0) column[i][nonzeros[i]++] = k;
+    }
+    for (i = 0; i < N; i++) /* A = Phi P */
+        for (j = 0; j < N; j++) {
+            double sum = 0.0;
+            for (k = 0; k < nonzeros[i]; k++) sum += Phi[i][column[i][k]] * d->P[column[i][k]][j];
+            A[i][j] = sum;
+        }
     for (i = 0; i < N; i++) /* P = A Phi^T + Q dt */
         for (j = 0; j < N; j++) {
             double sum = 0.0;
-            for (k = 0; k < N; k++)
-                if (Phi[j][k] != 0.0) sum += A[i][k] * Phi[j][k];
+            for (k = 0; k < nonzeros[j]; k++) sum += A[i][column[j][k]] * Phi[j][column[j][k]];
             d->P[i][j] = sum + (i == j ? d->Q[i] * dt : 0.0);
         }
     symmetrise(d->P);
@@ -166,19 +171,19 @@ static void past(const Data *d, double time, double *out)
     memcpy(out, d->X, sizeof(double) * N);
 }
 
-/* one scalar measurement: innovation, its noise variance, H = row */
+/* one scalar measurement: innovation, its noise variance, H = row (a few nonzeros) */
 static void update(Data *d, const double *row, double innovation, double variance)
 {
     double PH[N], gain[N], HPH = 0.0;
-    int i, j;
+    int i, j, n = 0, at[N];
+    for (j = 0; j < N; j++)
+        if (row[j] != 0.0) at[n++] = j;
     for (i = 0; i < N; i++) {
         double sum = 0.0;
-        for (j = 0; j < N; j++)
-            if (row[j] != 0.0) sum += d->P[i][j] * row[j];
+        for (j = 0; j < n; j++) sum += d->P[i][at[j]] * row[at[j]];
         PH[i] = sum;
     }
-    for (j = 0; j < N; j++)
-        if (row[j] != 0.0) HPH += row[j] * PH[j];
+    for (j = 0; j < n; j++) HPH += row[at[j]] * PH[at[j]];
     for (i = 0; i < N; i++) gain[i] = PH[i] / (HPH + variance);
     for (i = 0; i < N; i++) d->X[i] = d->X[i] + gain[i] * innovation;
     for (i = 0; i < N; i++)
