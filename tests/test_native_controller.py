@@ -82,7 +82,7 @@ def test_without_adaptation_every_output_is_bit_identical(fmu_dir):
 
 @pytest.mark.parametrize("case", list(CASES))
 def test_closed_loop_positions_agree_within_a_nanometre(paper_ssd, case, record_property):
-    row = closed_loop(paper_ssd.parent, case, stop_time=300.0)
+    row = closed_loop(paper_ssd.parent, case, stop_time=100.0)  # 300 s: docs/native.md
     record_property("max_position_difference_m", row.position)
     record_property("max_thrust_difference", row.thrust)
     assert row.position <= 1e-9

@@ -19,10 +19,12 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def test_gauss_seidel_equals_the_in_process_loop_at_every_step(paper_ssd):
-    cosim = simulate(paper_ssd)
+    """100 s: the approach, the soft switch and 40 s of tracking (the 300 s figures are
+    checked on the in-process loop by tests/test_closed_loop.py)."""
+    cosim = simulate(paper_ssd, stop_time=100.0)
     assert cosim.info["order"] == ["controller", "reference", "plant"]
-    truth = in_process(Scenario())
-    assert len(cosim.time) == len(truth["time"]) == 30001
+    truth = in_process(Scenario(stop_time=100.0))
+    assert len(cosim.time) == len(truth["time"]) == 10001
     for name in ("plant.x", "plant.y", "plant.z"):
         assert np.abs(cosim[name] - truth[name]).max() <= 1e-9, name
     np.testing.assert_array_equal(cosim["controller.tau_u"], truth["controller.tau_u"])

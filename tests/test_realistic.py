@@ -1,8 +1,10 @@
 """systems/realistic.ssd through the co-simulation: the system files are what
 auv_fmi.systems writes; the co-simulation equals the in-process loop of the cores bit for
 bit; with every realistic component switched off it is the paper's system bit for bit;
-it keeps the figures docs/realism.md reports; ARCControllerC runs it back to back with
-ARCController; every FMU of it saves and restores its state exactly."""
+it keeps the figures docs/realism.md reports (over 300 s on the C twins of its FMUs,
+which tests/test_native_realistic.py holds to the pythonfmu ones); ARCController runs
+back to back with ARCControllerC in it; every FMU of it saves and restores its state
+exactly."""
 
 from __future__ import annotations
 
@@ -65,11 +67,28 @@ def test_switched_off_the_realistic_loop_is_the_papers_bit_for_bit(paper_ssd):
         assert np.array_equal(paper[column], realistic[column]), column
 
 
+def _with_c_twins(ssd: Path, name: str, keep: str | None = None) -> Path:
+    """A copy of ``ssd`` beside it named ``name``, every FMU but ``keep`` replaced by its
+    C twin (auv_fmi.systems.NATIVE)."""
+    text = ssd.read_text()
+    for python, native in systems.NATIVE.items():
+        if python != keep:
+            text = text.replace(f"../fmus/{python}.fmu", f"../fmus/{native}.fmu")
+    path = ssd.with_name(name)
+    path.write_text(text)
+    return path
+
+
 @pytest.fixture(scope="module")
 def full_runs(paper_ssd):
-    """The two realistic systems, 300 s, as `auv-fmi run` runs them."""
-    return {name: cosimulate(paper_ssd.with_name(f"{name}.ssd"))
-            for name in ("realistic", "realistic_lospid")}
+    """The two realistic systems, 300 s, as `auv-fmi run` runs them, on the C twins of
+    their FMUs (LOS + PID has none: it stays the pythonfmu FMU): the figures of the
+    pythonfmu systems, which the twins reproduce within 1e-9 m
+    (tests/test_native_realistic.py), in a fraction of the time."""
+    lospid = _with_c_twins(paper_ssd.with_name("realistic_lospid.ssd"),
+                           "realistic_lospid_c.ssd")
+    return {"realistic": cosimulate(paper_ssd.with_name("realistic_native.ssd")),
+            "realistic_lospid": cosimulate(lospid)}
 
 
 def test_realistic_keeps_the_figures_docs_realism_reports(full_runs):
@@ -91,17 +110,20 @@ def test_realistic_keeps_the_figures_docs_realism_reports(full_runs):
     assert arc["horizontal_rms"] < 0.56 * los["horizontal_rms"]
 
 
-def test_arccontrollerc_back_to_back_in_the_realistic_loop(paper_ssd, full_runs, tmp_path):
-    text = paper_ssd.with_name("realistic.ssd").read_text()
-    native = paper_ssd.with_name("realistic_c.ssd")
-    native.write_text(text.replace("../fmus/ARCController.fmu", "../fmus/ARCControllerC.fmu"))
-    results = cosimulate(native)
-    reference = full_runs["realistic"]
-    difference = max(np.abs(results[c] - reference[c]).max() for c in POSITIONS)
-    print(f"\nrealistic loop, ARCControllerC against ARCController: max position difference "
+def test_arccontroller_back_to_back_in_the_realistic_loop(paper_ssd, full_runs):
+    """The native realistic loop over 300 s with the pythonfmu ARCController in place of
+    ARCControllerC: the controller's twins agree in the loop designed for 10 Hz and 0.2 s
+    thrusters (conditioning, heading law, estimates) within 1e-9 m and 1e-6 N m."""
+    python = _with_c_twins(paper_ssd.with_name("realistic.ssd"), "realistic_arc.ssd",
+                           keep="ARCController")
+    results = cosimulate(python)
+    native = full_runs["realistic"]
+    difference = max(np.abs(results[c] - native[c]).max() for c in POSITIONS)
+    print(f"\nrealistic loop, ARCController against ARCControllerC: max position difference "
           f"{difference:.2e} m")
     assert difference < 1e-9
-    assert np.abs(results["controller.tau_r"] - reference["controller.tau_r"]).max() < 1e-6
+    assert np.abs(results["controller.tau_r"] - native["controller.tau_r"]).max() < 1e-6
+    assert np.abs(results["plant.x"]).max() > 5.0  # the vehicle did fly the helix
 
 
 @pytest.mark.parametrize("name", ["realistic.ssd", "realistic_lospid.ssd"])

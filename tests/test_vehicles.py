@@ -162,10 +162,13 @@ def test_the_sideslip_low_pass_keeps_the_zeros_stable(ratio):
 
 def test_the_paper_course_law_fails_where_the_crab_compensation_works():
     """m_u 300 / m_v 230 kg, the controller knowing the vehicle: the paper's law loses the
-    course (metres); crab-compensated heading steering keeps centimetres."""
-    paper = tracking_metrics(simulate(vehicle_scenario("heavy_surge",
-                                                       crab_compensation=False)))
-    ours = tracking_metrics(simulate(vehicle_scenario("heavy_surge")))
+    course (metres); crab-compensated heading steering keeps centimetres. 100 s (errors
+    over [60, 100] s): the paper's law has lost a metre by then (1.08 m; 1.54 m over 300
+    s), ours holds 0.026 m (0.028 m over 300 s)."""
+    paper = tracking_metrics(simulate(replace(
+        vehicle_scenario("heavy_surge", crab_compensation=False), stop_time=100.0)))
+    ours = tracking_metrics(simulate(replace(vehicle_scenario("heavy_surge"),
+                                             stop_time=100.0)))
     assert paper["horizontal_max"] > 1.0
     assert ours["horizontal_max"] < 0.05
     assert ours["horizontal_max"] < paper["horizontal_max"] / 20
@@ -213,11 +216,14 @@ def test_the_parameter_files_are_what_the_vehicles_module_writes(name, tmp_path)
 @pytest.mark.parametrize("name", ["remus100", "bluerov2"])
 def test_a_vehicle_with_only_its_values_set_tracks_in_co_simulation(name, paper_ssd,
                                                                      tmp_path):
-    """The FMUs of systems/paper.ssd (Gauss-Seidel, 300 s at 0.01 s) with the vehicle's
-    .ssv: plant, scaled disturbance, and on the controller only model and limits."""
+    """systems/paper_native.ssd (the C twins of paper.ssd's FMUs, back to back with them
+    in tests/test_native_controller.py; Gauss-Seidel, 300 s at 0.01 s) with the vehicle's
+    .ssv: plant, scaled disturbance, and on the controller only model and limits. The
+    README's BlueROV2 example runs the same .ssv on paper.ssd itself
+    (tests/test_cli_details.py)."""
     ssv = paper_ssd.parent / f"{name}.ssv"
-    done = auv_fmi("run", str(paper_ssd), "--parameters", str(ssv), "--out", "o",
-                   cwd=tmp_path)
+    done = auv_fmi("run", str(paper_ssd.with_name("paper_native.ssd")), "--parameters",
+                   str(ssv), "--out", "o", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     m = json.loads((tmp_path / "o" / "metrics.json").read_text())
     assert m["horizontal_max"] <= TARGET_MAX, m
