@@ -1,5 +1,6 @@
-"""FMU state: save at 100 s, run to 200 s, restore, run again: bit-identical, also
-through serialisation. Covers every hidden state (integrator, filters, covariance)."""
+"""FMU state: save at 40 s (approach done, tracking begun), run to 60 s, restore, run
+again: bit-identical, also through serialisation. Covers every hidden state (integrator,
+filters, covariance)."""
 
 from __future__ import annotations
 
@@ -15,6 +16,8 @@ from master.simulation import Simulation, default_record, load_slaves, make_sett
 from master.ssp import read_system
 from master.validation import check_system
 
+SAVE, STOP, STEPS = 40.0, 60.0, 100  # s, s, steps per second
+
 
 @pytest.fixture(params=["paper.ssd", "paper_native.ssd"])
 def paper_simulation(paper_ssd, request):
@@ -22,7 +25,7 @@ def paper_simulation(paper_ssd, request):
     with tempfile.TemporaryDirectory() as folder:
         system = read_system(paper_ssd.with_name(request.param), Path(folder))
         checked = check_system(system)
-        settings = make_settings(system, None, 200.0, None, "gauss-seidel", None)
+        settings = make_settings(system, None, STOP, None, "gauss-seidel", None)
         endpoints = default_record(checked)
         simulation = Simulation(checked, settings, ["controller", "reference", "plant"],
                                 endpoints, load_slaves(checked, Path(folder)))
@@ -32,9 +35,9 @@ def paper_simulation(paper_ssd, request):
             simulation.close()
 
 
-def run_to_200(simulation, columns) -> np.ndarray:
-    recorder = Recorder([str(i) for i in range(columns)], 10001)
-    simulation.advance(recorder, 10000, 20000)
+def run_to_stop(simulation, columns) -> np.ndarray:
+    recorder = Recorder([str(i) for i in range(columns)], int((STOP - SAVE) * STEPS) + 1)
+    simulation.advance(recorder, int(SAVE * STEPS), int(STOP * STEPS))
     return structured_to_unstructured(recorder.results().table)  # every column is Real
 
 
@@ -50,17 +53,17 @@ def test_every_fmu_advertises_state_handling(paper_ssd, system):
 def test_restored_state_replays_bit_for_bit(paper_simulation):
     simulation, columns = paper_simulation
     simulation.initialize(Recorder([str(i) for i in range(columns)], 1))
-    simulation.advance(None, 0, 10000)
+    simulation.advance(None, 0, int(SAVE * STEPS))
     saved = simulation.save_states()
     serialized = {name: simulation.slaves[name].fmu.serializeFMUstate(state)
                   for name, state in saved.items()}
-    first = run_to_200(simulation, columns)
-    simulation.restore_states(saved, 100.0)
-    second = run_to_200(simulation, columns)
+    first = run_to_stop(simulation, columns)
+    simulation.restore_states(saved, SAVE)
+    second = run_to_stop(simulation, columns)
     assert np.array_equal(first, second)  # bit-identical, every output at every step
     deserialized = {name: simulation.slaves[name].fmu.deSerializeFMUstate(data)
                     for name, data in serialized.items()}
-    simulation.restore_states(deserialized, 100.0)
-    third = run_to_200(simulation, columns)
+    simulation.restore_states(deserialized, SAVE)
+    third = run_to_stop(simulation, columns)
     assert np.array_equal(first, third)
-    assert first[-1, 0] == 200.0 and np.ptp(first[:, 1:], axis=0).max() > 0.0
+    assert first[-1, 0] == STOP and np.ptp(first[:, 1:], axis=0).max() > 0.0

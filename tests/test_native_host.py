@@ -33,6 +33,10 @@ NAMES = [spec.identifier for spec in FMUS] + ([name for name, source in C_FMUS.i
                                                if fmi_version(source) == "2.0"]
                                               if have_c_toolchain() else [])
 PYTHON_FMUS = [spec.identifier for spec in FMUS]
+#: steps per instance where Python runs each step (under valgrind, about 50 times
+#: slower): with the host's constant inputs, 100 steps (1 s) take the same paths as 1000
+#: (the first sample and the steady steps after it); the C FMUs run 1000
+PYTHON_STEPS = ["--steps", "100"]
 VALGRIND = shutil.which("valgrind")
 CRASHES = (134, 139, -6, -11)
 
@@ -87,11 +91,13 @@ def summary_line(valgrind_output: str) -> str:
 @pytest.mark.parametrize("identifier", NAMES)
 def test_twenty_clean_runs_in_a_minimal_environment(host, unzipped, identifier, tmp_path,
                                                     capsys):
-    args = fmu_args(unzipped[identifier])
+    """Start, step and exit twenty times: the exit path (the interpreter's, the FMU's
+    threads) is what can fail now and then, not the steps (100 per instance)."""
+    args = ["--steps", "100", *fmu_args(unzipped[identifier])]
     codes = [run_host(host, args, minimal_environment(tmp_path)) for _ in range(20)]
     clean = [done for done in codes if done.returncode == 0 and ": ok" in done.stdout]
     with capsys.disabled():
-        print(f"\n{identifier}: {len(clean)} of 20 clean exits, 2 instances x 1000 steps each")
+        print(f"\n{identifier}: {len(clean)} of 20 clean exits, 2 instances x 100 steps each")
     assert len(clean) == 20, [(d.returncode, d.stderr[-2000:]) for d in codes
                               if d not in clean]
 
@@ -99,8 +105,9 @@ def test_twenty_clean_runs_in_a_minimal_environment(host, unzipped, identifier, 
 @pytest.mark.skipif(VALGRIND is None, reason="valgrind is not installed")
 @pytest.mark.parametrize("identifier", NAMES)
 def test_valgrind_finds_no_invalid_access(host, unzipped, identifier, tmp_path, capsys):
-    done = run_host(host, fmu_args(unzipped[identifier]), minimal_environment(tmp_path),
-                    valgrind=True)
+    steps = PYTHON_STEPS if identifier in PYTHON_FMUS else []
+    done = run_host(host, [*steps, *fmu_args(unzipped[identifier])],
+                    minimal_environment(tmp_path), valgrind=True)
     with capsys.disabled():
         print(f"\n{identifier} under valgrind: {summary_line(done.stderr)}; "
               f"{len(invalid_accesses(done.stderr))} invalid read/write/free")

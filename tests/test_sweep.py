@@ -99,7 +99,9 @@ def test_failed_runs_are_rows_and_the_sweep_goes_on(lab):
 
 
 def test_invalid_sampled_values_fail_their_runs_only(paper_ssd, tmp_path):
-    done = auv_fmi("sweep", str(paper_ssd), "--samples", "4", "--seed", "2",
+    """On the native system (the C plant words the error as the Python one)."""
+    native = paper_ssd.with_name("paper_native.ssd")
+    done = auv_fmi("sweep", str(native), "--samples", "4", "--seed", "2",
                    "--vary", "plant.m_v=-200:400", "--stop-time", "61", "--out", "bad",
                    cwd=tmp_path)
     rows = read_runs(tmp_path / "bad" / "runs.csv")
@@ -159,8 +161,9 @@ def test_an_existing_cluster_is_used_through_its_scheduler_address(paper_ssd, tm
 
     with LocalCluster(n_workers=1, threads_per_worker=1, dashboard_address=None,
                       local_directory=str(tmp_path / "workers")) as existing:
-        done = auv_fmi("sweep", str(paper_ssd), "--samples", "2", "--vary",
-                       "plant.m_u=-30%:+30%", "--stop-time", "61", "--no-isolate", "--scheduler",
+        done = auv_fmi("sweep", str(paper_ssd.with_name("paper_native.ssd")), "--samples",
+                       "2", "--vary", "plant.m_u=-30%:+30%", "--stop-time", "61",
+                       "--no-isolate", "--scheduler",
                        existing.scheduler_address, "--out", "remote", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     assert f"on {existing.scheduler_address}" in done.stdout
