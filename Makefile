@@ -35,11 +35,13 @@ $(THIRD_PARTY)/.fetched: | $(STAMP)
 third-party: $(THIRD_PARTY)/.fetched
 
 # pytest exits 5 when it collected no test; that is a failure here like any non-zero code.
-# -n auto: one pytest-xdist worker per core (TEST_JOBS=1 for one process).
+# -n auto: one pytest-xdist worker per core (TEST_JOBS=0 for one process); worksteal: an
+# idle worker takes tests queued for a busy one (the long ones would otherwise end the run
+# on one core); the 20 slowest tests are listed at the end.
 TEST_JOBS ?= auto
 test: fmus third-party
 	$(BIN)/ruff check .
-	$(BIN)/python -m pytest -n $(TEST_JOBS)
+	$(BIN)/python -m pytest -n $(TEST_JOBS) --dist worksteal --durations=20
 
 # figures, not pass/fail: see docs/performance.md
 bench: fmus

@@ -29,6 +29,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "benchmarks"))
 SYSTEM = ROOT / "systems" / "paper.ssd"
 NATIVE = ROOT / "systems" / "paper_native.ssd"
+REALISTIC_NATIVE = ROOT / "systems" / "realistic_native.ssd"
 STEP = 0.01
 
 
@@ -266,6 +267,18 @@ def main() -> int:
     k_, l_, m_ = per["(k)"], per["(l)"], per["(m)"]
     print(f"\nl/k = {l_ / k_:.2f}   (target <= 2)   m/k = {m_ / k_:.2f}   (target <= 3); "
           "(l), (m): the whole simulate() call (reading, loading, set-up, the run)")
+    realistic = {
+        "(n) realistic_native.ssd, our master": lambda: median_time(
+            master_run("gauss-seidel", args.horizon, REALISTIC_NATIVE), args.repeats),
+        "(o) realistic_native.ssd, isolated": lambda: median_time(
+            master_run("gauss-seidel", args.horizon, REALISTIC_NATIVE, isolate=True),
+            args.repeats),
+    }
+    print(f"\nthe realistic loop's C twins (7 FMUs, results streamed; docs/native.md)\n"
+          f"{'run':34s} {'wall [s]':>9s} {'us/step':>9s}")
+    for name, measure_wall in realistic.items():
+        wall = measure_wall()
+        print(f"{name:34s} {wall:9.2f} {1e6 * wall / steps:9.1f}")
     if not args.quick:
         print("\ncost against the horizon, (a) Gauss-Seidel:")
         base = None

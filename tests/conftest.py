@@ -15,10 +15,25 @@ DATA = Path(__file__).parent / "data"
 
 
 @pytest.fixture(scope="session")
-def fmu_dir(tmp_path_factory) -> Path:
-    """A folder with every FMU that ``auv-fmi build`` makes, built from this checkout."""
-    out = tmp_path_factory.mktemp("fmus")
-    build_all(out)
+def fmu_dir(tmp_path_factory, worker_id) -> Path:
+    """A folder with every FMU that ``auv-fmi build`` makes, built from this checkout: once
+    per test session, also when pytest-xdist runs it in several processes (the first
+    builds under a lock in the session's shared temporary folder, the others wait for it
+    and use the same FMUs, which no test modifies)."""
+    if worker_id == "master":  # one process
+        out = tmp_path_factory.mktemp("fmus")
+        build_all(out)
+        return out
+    import fcntl
+
+    shared = tmp_path_factory.getbasetemp().parent  # common to the session's workers
+    out, done = shared / "fmus", shared / "fmus.built"
+    with (shared / "fmus.lock").open("w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not done.exists():
+            out.mkdir(exist_ok=True)
+            build_all(out)
+            done.touch()
     return out
 
 

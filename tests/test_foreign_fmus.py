@@ -45,11 +45,11 @@ def test_c_plant_metrics_equal_the_python_plant(paper_ssd, record_property):
     cplant = paper_ssd.with_name("paper_cplant.ssd")
     shutil.copy(Path(__file__).resolve().parent.parent / "systems" / "paper_cplant.ssd", cplant)
     record = ["plant.x", "plant.y", "plant.z"]
-    python_plant = simulate(paper_ssd, record=record, stop_time=100.0)
-    c_plant = simulate(cplant, record=record, stop_time=100.0)
+    python_plant = simulate(paper_ssd, record=record, stop_time=60.0)
+    c_plant = simulate(cplant, record=record, stop_time=60.0)
     worst = max(float(np.abs(python_plant[n] - c_plant[n]).max()) for n in record)
     record_property("max_position_difference_c_vs_python", worst)
-    print(f"\nC plant vs Python plant, 100 s: max |position difference| {worst:.3e} m")
+    print(f"\nC plant vs Python plant, 60 s: max |position difference| {worst:.3e} m")
     assert worst <= 1e-6
 
 

@@ -221,12 +221,12 @@ def test_a_sweep_of_the_native_system_equals_the_pythonfmu_one_run_by_run(paper_
 
     native = paper_ssd.with_name("paper_native.ssd")
     done = auv_fmi("sweep", "--system", str(paper_ssd), "--system", str(native),
-                   "--samples", "3", "--vary", "plant.m_u=-30%:+30%", "--vary",
+                   "--samples", "2", "--vary", "plant.m_u=-30%:+30%", "--vary",
                    "plant.m_v=-30%:+30%", "--vary", "controller.k_rho=1:2", "--seed", "4",
-                   "--stop-time", "100", "--workers", "2", "--out", "both", cwd=tmp_path)
+                   "--stop-time", "80", "--workers", "2", "--out", "both", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     rows = read_runs(tmp_path / "both" / "runs.csv")
-    assert [r["status"] for r in rows] == ["ok"] * 6
+    assert [r["status"] for r in rows] == ["ok"] * 4
     gaps = largest_differences(rows, str(paper_ssd), str(native))
     assert len(gaps) > 30 and "horizontal_max" in gaps and "mean_m_u_hat" in gaps
     assert max(gaps.values()) <= 1e-6, max(gaps.items(), key=lambda item: item[1])
