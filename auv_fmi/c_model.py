@@ -168,6 +168,10 @@ def variables_header(model: CModel, guid: str) -> str:
         lines += ["};"]
     checks = parameter_checks(model)
     if checks and model.parameters is not None:
+        in_order = [v.name for v in variables if v.name in checks]
+        if in_order != list(checks):  # checks.h runs them in value-reference order
+            raise ValueError(f"{model.slave}: the parameters' value references are not in "
+                             f"the order {model.parameters} checks them")
         lines += ["", "/* parameter checks of the Python core (fmu_common/validate.py), in "
                   "its order,", " * which is that of the value references: CHECK_FINITE, "
                   "CHECK_NONNEGATIVE (>= 0),", " * CHECK_POSITIVE (> 0), CHECK_NONE (Boolean,"
