@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import shutil
 from pathlib import Path
 
@@ -15,12 +16,12 @@ DATA = Path(__file__).parent / "data"
 
 
 @pytest.fixture(scope="session")
-def fmu_dir(tmp_path_factory, worker_id) -> Path:
+def fmu_dir(tmp_path_factory) -> Path:
     """A folder with every FMU that ``auv-fmi build`` makes, built from this checkout: once
     per test session, also when pytest-xdist runs it in several processes (the first
     builds under a lock in the session's shared temporary folder, the others wait for it
     and use the same FMUs, which no test modifies)."""
-    if worker_id == "master":  # one process
+    if not os.environ.get("PYTEST_XDIST_WORKER"):  # one process (also without xdist)
         out = tmp_path_factory.mktemp("fmus")
         build_all(out)
         return out
