@@ -158,43 +158,45 @@ def variables_header(model: CModel, guid: str) -> str:
     lines += ["};", "", "/* start values (Booleans: 1 true, 0 false) */",
               "static const double STARTS[N_VARIABLES] = {"]
     lines += [f"    {_c_number(v.name, s)}, /* {v.name} */" for v, s in zip(variables, starts)]
-    lines += ["};", "", "static const unsigned char IS_BOOLEAN[N_VARIABLES] = {"]
-    lines += [f"    {int(isinstance(v, Boolean))}, /* {v.name} */" for v in variables]
-    lines += ["};"]
+    lines += ["};", ""]
+    lines += _table("IS_BOOLEAN", variables, [int(isinstance(v, Boolean)) for v in variables])
     if any(isinstance(v, Integer) for v in variables):
-        lines += ["", "#define MODEL_HAS_INTEGERS",
-                  "static const unsigned char IS_INTEGER[N_VARIABLES] = {"]
-        lines += [f"    {int(isinstance(v, Integer))}, /* {v.name} */" for v in variables]
-        lines += ["};"]
+        lines += ["", "#define MODEL_HAS_INTEGERS"]
+        lines += _table("IS_INTEGER", variables,
+                        [int(isinstance(v, Integer)) for v in variables])
     checks = parameter_checks(model)
-    if checks and model.parameters is not None:
-        in_order = [v.name for v in variables if v.name in checks]
-        if in_order != list(checks):  # checks.h runs them in value-reference order
-            raise ValueError(f"{model.slave}: the parameters' value references are not in "
-                             f"the order {model.parameters} checks them")
-        lines += ["", "/* parameter checks of the Python core (fmu_common/validate.py), in "
-                  "its order,", " * which is that of the value references: CHECK_FINITE, "
-                  "CHECK_NONNEGATIVE (>= 0),", " * CHECK_POSITIVE (> 0), CHECK_NONE (Boolean,"
-                  " Integer) */",
-                  "enum { CHECK_NONE, CHECK_FINITE, CHECK_NONNEGATIVE, CHECK_POSITIVE };",
-                  "static const unsigned char CHECK[N_VARIABLES] = {"]
-        lines += [f"    {checks.get(v.name, 'CHECK_NONE')}, /* {v.name} */" for v in variables]
-        lines += ["};"]
-    elif checks:
-        lines += ["", "/* parameter checks of the Python core, in its order:",
-                  " * CHECK_FINITE any sign, CHECK_NONNEGATIVE >= 0 (0: derived or allowed),",
-                  " * CHECK_POSITIVE > 0, CHECK_NONE (Booleans) */",
-                  "enum { CHECK_NONE, CHECK_FINITE, CHECK_NONNEGATIVE, CHECK_POSITIVE };",
-                  "static const unsigned char CHECK[N_VARIABLES] = {"]
-        lines += [f"    {checks.get(v.name, 'CHECK_NONE')}, /* {v.name} */" for v in variables]
-        lines += ["};", "",
-                  "/* 1: derived from the vehicle when 0 (controller_fmu.design.DERIVED) */",
-                  "static const unsigned char DERIVABLE[N_VARIABLES] = {"]
-        derivable = set(derived_names())
-        lines += [f"    {int(v.name in derivable)}, /* {v.name} */" for v in variables]
-        lines += ["};"]
+    if checks:
+        if model.parameters is not None:
+            in_order = [v.name for v in variables if v.name in checks]
+            if in_order != list(checks):  # checks.h runs them in value-reference order
+                raise ValueError(f"{model.slave}: the parameters' value references are not "
+                                 f"in the order {model.parameters} checks them")
+            lines += ["", "/* parameter checks of the Python core (fmu_common/validate.py), "
+                      "in its order,", " * which is that of the value references: "
+                      "CHECK_FINITE, CHECK_NONNEGATIVE (>= 0),", " * CHECK_POSITIVE (> 0), "
+                      "CHECK_NONE (Boolean, Integer) */"]
+        else:
+            lines += ["", "/* parameter checks of the Python core, in its order:",
+                      " * CHECK_FINITE any sign, CHECK_NONNEGATIVE >= 0 (0: derived or "
+                      "allowed),", " * CHECK_POSITIVE > 0, CHECK_NONE (Booleans) */"]
+        lines.append("enum { CHECK_NONE, CHECK_FINITE, CHECK_NONNEGATIVE, CHECK_POSITIVE };")
+        lines += _table("CHECK", variables, [checks.get(v.name, "CHECK_NONE")
+                                              for v in variables])
+        if model.parameters is None:  # the controller's
+            derivable = set(derived_names())
+            lines += ["", "/* 1: derived from the vehicle when 0 "
+                      "(controller_fmu.design.DERIVED) */"]
+            lines += _table("DERIVABLE", variables,
+                            [int(v.name in derivable) for v in variables])
     lines += ["", "#endif", ""]
     return "\n".join(lines)
+
+
+def _table(name: str, variables: list, entries: list) -> list[str]:
+    """The lines of ``static const unsigned char name[N_VARIABLES]``, one entry per
+    variable, each commented with the variable's name."""
+    return [f"static const unsigned char {name}[N_VARIABLES] = {{",
+            *(f"    {entry}, /* {v.name} */" for v, entry in zip(variables, entries)), "};"]
 
 
 def parameter_checks(model: CModel) -> dict[str, str]:
