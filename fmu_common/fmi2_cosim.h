@@ -1,9 +1,9 @@
 /*
  * The FMI 2.0 co-simulation interface of the project's C FMUs (AUVPlantC, ARCControllerC,
  * HelixReferenceC and the realistic loop's NavigationSensorsC, NavigationFilterC,
- * ThrustersC, OceanCurrentC), written once: instances, variable access by value reference, status
- * and error messages as the Python FMUs give them (fmu_common/slave.py), and the complete
- * FMU state (a copy of the model's Data, serialised as its bytes).
+ * ThrustersC, OceanCurrentC), written once: instances, variable access by value
+ * reference, status and error messages as the Python FMUs give them (fmu_common/slave.py),
+ * and the complete FMU state (a copy of the model's Data, serialised as its bytes).
  *
  * Before including this file after fmi2Functions.h, a model defines
  *   MODEL_NAME, MODEL_GUID, N_VARIABLES, FIRST_OUTPUT (value references from it on are

@@ -288,14 +288,6 @@ static void start(Data *d, double t)
     d->started = 1;
 }
 
-static int check_inputs(const double *p, int last, double t, char *why, size_t size)
-{
-    int i;
-    for (i = FIRST_INPUT; i < last; i++)
-        if (!isfinite(p[i])) return input_message(why, size, NAMES[i], p[i], t);
-    return 0;
-}
-
 static int model_initialize(Data *d, char *why, size_t size)
 {
     const double *p = d->r;
@@ -325,7 +317,7 @@ static int model_initialize(Data *d, char *why, size_t size)
     d->started = 0;
     memset(d->thrust, 0, sizeof(d->thrust));
     memset(d->applied, 0, sizeof(d->applied));
-    if (check_inputs(p, V_tau_u, d->start_time, why, size)) return 1;
+    if (check_inputs(p, FIRST_INPUT, V_tau_u, d->start_time, why, size)) return 1;
     for (i = 0; i < 8; i++) d->r[V_x + i] = p[V_x_m + i]; /* preview: the measurements */
     return 0;
 }
@@ -336,7 +328,7 @@ static int model_step(Data *d, double t, double h, char *why, size_t size)
     double dt;
     int c;
     (void)h;
-    if (check_inputs(d->r, FIRST_OUTPUT, t, why, size)) return 1;
+    if (check_inputs(d->r, FIRST_INPUT, FIRST_OUTPUT, t, why, size)) return 1;
     if (!d->started) {
         start(d, t);
         publish(d);

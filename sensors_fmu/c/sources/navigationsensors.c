@@ -85,14 +85,6 @@ static void truth(const double *p, double *out)
     out[10] = p[V_wdot_true];
 }
 
-static int check_inputs(const double *p, double t, char *why, size_t size)
-{
-    int i;
-    for (i = FIRST_INPUT; i < FIRST_OUTPUT; i++)
-        if (!isfinite(p[i])) return input_message(why, size, NAMES[i], p[i], t);
-    return 0;
-}
-
 static int model_initialize(Data *d, char *why, size_t size)
 {
     const double *p = d->r;
@@ -112,7 +104,7 @@ static int model_initialize(Data *d, char *why, size_t size)
         }
     }
     d->started = 0;
-    if (check_inputs(p, d->start_time, why, size)) return 1;
+    if (check_inputs(p, FIRST_INPUT, FIRST_OUTPUT, d->start_time, why, size)) return 1;
     truth(p, values); /* preview: the truth as it is, valid at the start */
     for (j = 0; j < N_MEASURED; j++) d->r[V_x + j] = values[j];
     for (c = 0; c < N_CHANNELS; c++) d->r[V_position_time + c] = d->start_time;
@@ -188,7 +180,7 @@ static int model_step(Data *d, double t, double h, char *why, size_t size)
     double state[N_MEASURED];
     int first = !d->started, c, j;
     (void)h;
-    if (check_inputs(d->r, t, why, size)) return 1;
+    if (check_inputs(d->r, FIRST_INPUT, FIRST_OUTPUT, t, why, size)) return 1;
     truth(d->r, state);
     for (c = 0; c < N_CHANNELS; c++) {
         Channel *ch = &d->channels[c];

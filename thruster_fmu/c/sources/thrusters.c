@@ -55,9 +55,7 @@ static int model_step(Data *d, double t, double h, char *why, size_t size)
     long n = ratio > 1.0 ? (long)ratio : 1, k;
     double dt = h / (double)n;
     int i;
-    for (i = 0; i < N_AXES; i++)
-        if (!isfinite(p[COMMAND[i]])) return input_message(why, size, NAMES[COMMAND[i]],
-                                                           p[COMMAND[i]], t);
+    if (check_inputs(p, FIRST_INPUT, FIRST_OUTPUT, t, why, size)) return 1; /* the commands */
     for (i = 0; i < N_AXES; i++) {
         double lag = p[AXIS[i][0]], rate = p[AXIS[i][2]];
         double target = thrust_limited(p[COMMAND[i]], p[AXIS[i][1]], p[AXIS[i][3]]);
