@@ -78,6 +78,24 @@ class Instance:
         shutil.rmtree(self.unzipped, ignore_errors=True)
 
 
+def interface(fmu: Path) -> tuple[list[tuple], tuple]:
+    """What a twin must share with its FMU: every variable's name, value reference, type,
+    causality, variability, initial, start, unit and description, and the default
+    experiment."""
+    description = read_model_description(str(fmu))
+    variables = [(v.name, v.valueReference, v.type, v.causality, v.variability, v.initial,
+                  v.start, v.unit, v.description) for v in description.modelVariables]
+    experiment = description.defaultExperiment
+    return variables, (experiment.startTime, experiment.stopTime, experiment.stepSize)
+
+
+def model_errors(instance: Instance) -> list[str]:
+    """The instance's error messages with its model name as MODEL (a twin's name differs
+    from its FMU's, its words must not)."""
+    name = instance.description.modelName
+    return [text.replace(f"{name} '", "MODEL '") for text in instance.log.errors()]
+
+
 HEAD = '''<?xml version="1.0" encoding="UTF-8"?>
 <ssd:SystemStructureDescription version="1.0" name="case"
     xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"

@@ -15,6 +15,7 @@ from auv_fmi.back_to_back import CASES, closed_loop, open_loop
 from auv_fmi.c_model import MODELS, files
 from controller_fmu import OUTPUTS, REFERENCE_INPUTS, STATE_INPUTS
 from reference_fmu.core import OUTPUT_NAMES
+from tests.fmu_tools import interface, model_errors
 
 PAIRS = [("ARCController", "ARCControllerC"), ("HelixReference", "HelixReferenceC")]
 
@@ -26,19 +27,11 @@ def test_the_interface_files_are_the_ones_written_from_the_python_slaves():
                 f"{path} is stale: run python -m auv_fmi.c_model"
 
 
-def _interface(fmu):
-    description = read_model_description(str(fmu))
-    variables = [(v.name, v.valueReference, v.type, v.causality, v.variability, v.initial,
-                  v.start, v.unit, v.description) for v in description.modelVariables]
-    experiment = description.defaultExperiment
-    return variables, (experiment.startTime, experiment.stopTime, experiment.stepSize)
-
-
 @pytest.mark.parametrize(("python", "native"), PAIRS)
 def test_the_c_fmu_has_the_variables_of_the_python_fmu(fmu_dir, python, native):
     """Names, value references, types, causality, variability, initial, start values,
     units and descriptions, and the default experiment."""
-    expected, got = _interface(fmu_dir / f"{python}.fmu"), _interface(fmu_dir / f"{native}.fmu")
+    expected, got = interface(fmu_dir / f"{python}.fmu"), interface(fmu_dir / f"{native}.fmu")
     assert got == expected
     assert len(got[0]) == (141 if python == "ARCController" else 18)
 
@@ -93,11 +86,6 @@ def test_closed_loop_positions_agree_within_a_nanometre(paper_ssd, case, record_
         assert row.identical
 
 
-def _errors(instance) -> list[str]:
-    name = instance.description.modelName
-    return [text.replace(f"{name} '", "MODEL '") for text in instance.log.errors()]
-
-
 BAD_PARAMETERS = [
     {"m_u_min": 400.0},
     {"k_rs1": -1.0},
@@ -126,8 +114,9 @@ def test_a_bad_parameter_gives_the_same_status_and_message(open_fmu, values):
     python = open_fmu("ARCController", "controller", **values)
     native = open_fmu("ARCControllerC", "controller", **values)
     assert python.initialize() == native.initialize() == 3  # fmi2Error
-    assert _errors(native) == _errors(python)
-    assert _errors(native) and "initialisation failed: parameter" in _errors(native)[0]
+    assert model_errors(native) == model_errors(python)
+    assert model_errors(native)
+    assert "initialisation failed: parameter" in model_errors(native)[0]
 
 
 def test_the_derived_values_and_the_initial_outputs_are_the_python_ones(open_fmu):
@@ -150,7 +139,7 @@ def test_a_bad_input_gives_the_same_status_and_messages(open_fmu, name, value):
         instance.set(**{name: value})
         assert instance.step(0.01) == 3
         assert instance.step(0.01) == 3  # refused: the instance is in the error state
-    python, native = map(_errors, instances)
+    python, native = map(model_errors, instances)
     assert native == python and len(native) == 2
     assert f"input {name} = {value} at t = 0.01 s is not finite" in native[0]
     assert "refused: the instance is in the error state" in native[1]
@@ -163,7 +152,7 @@ def test_a_sample_that_does_not_advance_is_refused_by_both(open_fmu):
         assert instance.step(0.01) == 0
         instance.time = 0.0  # the same sample again
         assert instance.step(0.01) == 3
-    python, native = map(_errors, instances)
+    python, native = map(model_errors, instances)
     assert native == python
     assert "the sample at t = 0 s is not after the previous one at t = 0 s" in native[0]
 
@@ -198,7 +187,7 @@ def test_the_c_reference_gives_the_python_outputs_bit_for_bit(open_fmu, values):
 def test_a_bad_reference_parameter_gives_the_same_message(open_fmu):
     instances = [open_fmu(identifier, "reference", omega=math.inf) for identifier in PAIRS[1]]
     assert [i.initialize() for i in instances] == [3, 3]
-    python, native = map(_errors, instances)
+    python, native = map(model_errors, instances)
     assert native == python
     assert "initialisation failed: parameter omega = inf is not finite" in native[0]
 

@@ -10,12 +10,12 @@ import math
 
 import numpy as np
 import pytest
-from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
 
 import auv_fmi
 from auv_fmi.back_to_back import lockstep
 from auv_fmi.systems import connections
+from tests.fmu_tools import interface, model_errors
 
 PAIRS = [("NavigationSensors", "NavigationSensorsC"), ("Thrusters", "ThrustersC"),
          ("OceanCurrent", "OceanCurrentC"), ("NavigationFilter", "NavigationFilterC")]
@@ -30,17 +30,9 @@ HARD_SENSORS = {"position_latency": 0.3, "position_rate": 0.0, "velocity_latency
                 "heading_latency": 0.05, "acceleration_bias_walk": 0.002, "seed": 77}
 
 
-def _interface(fmu):
-    description = read_model_description(str(fmu))
-    variables = [(v.name, v.valueReference, v.type, v.causality, v.variability, v.initial,
-                  v.start, v.unit, v.description) for v in description.modelVariables]
-    experiment = description.defaultExperiment
-    return variables, (experiment.startTime, experiment.stopTime, experiment.stepSize)
-
-
 @pytest.mark.parametrize(("python", "native"), PAIRS)
 def test_the_c_twin_has_the_variables_of_the_python_fmu(fmu_dir, python, native):
-    assert _interface(fmu_dir / f"{native}.fmu") == _interface(fmu_dir / f"{python}.fmu")
+    assert interface(fmu_dir / f"{native}.fmu") == interface(fmu_dir / f"{python}.fmu")
 
 
 @pytest.fixture(scope="module")
@@ -124,11 +116,6 @@ def test_the_native_loop_is_the_pythonfmu_loop_within_a_nanometre(paper_ssd):
         assert np.max(np.abs(python[name] - native[name])) < 1e-7 * scale, name
 
 
-def _errors(instance) -> list[str]:
-    name = instance.description.modelName
-    return [text.replace(f"{name} '", "MODEL '") for text in instance.log.errors()]
-
-
 BAD_PARAMETERS = [
     ("NavigationSensors", {"position_noise": -0.1}),
     ("NavigationSensors", {"heading_rate": math.nan}),
@@ -153,8 +140,8 @@ def test_a_bad_parameter_gives_the_same_status_and_message(open_fmu, python, val
     py = open_fmu(python, "x", **values)
     native = open_fmu(f"{python}C", "x", **values)
     assert py.initialize() == native.initialize() == 3  # fmi2Error
-    assert _errors(native) == _errors(py)
-    assert "initialisation failed: parameter" in _errors(native)[0]
+    assert model_errors(native) == model_errors(py)
+    assert "initialisation failed: parameter" in model_errors(native)[0]
 
 
 @pytest.mark.parametrize(("python", "name"), [("NavigationSensors", "r_true"),
@@ -168,8 +155,8 @@ def test_a_bad_input_gives_the_same_status_and_messages(open_fmu, python, name):
         assert instance.step(STEP) == 0
         instance.set(**{name: math.nan})
     assert py.step(STEP) == native.step(STEP) == 3
-    assert _errors(native) == _errors(py)
-    assert f"input {name} = nan at t = 0.01 s is not finite" in _errors(native)[0]
+    assert model_errors(native) == model_errors(py)
+    assert f"input {name} = nan at t = 0.01 s is not finite" in model_errors(native)[0]
 
 
 def test_the_seed_is_an_integer_of_the_c_twins(open_fmu):
