@@ -267,31 +267,30 @@ def _take_rows(crumb: Crumb, recorder, layout: Layout) -> int:
     first, last = int(head[CONSUMED]), int(head[WRITTEN])
     moved = last - first
     size, rows, in_heap = layout.row.size, crumb.rows, layout.in_heap
+    # all Real: a stretch at once, no Python call per row (the recorder copies the rows)
+    block = getattr(recorder, "record_block", None) if layout.all_real else None
     while first < last:  # the rows in one stretch of the ring, then after it wraps
         start = first % rows
         n = min(last - first, rows - start)
         stretch = crumb.memory[RING_OFFSET + start * size: RING_OFFSET + (start + n) * size]
-        block = getattr(recorder, "record_block", None) if layout.all_real else None
-        if block is not None:  # no Python call per row (the recorder copies the rows)
+        if block is not None:
             block(np.frombuffer(stretch, np.float64).reshape(n, -1))
-            first += n
-            head[CONSUMED] = first
-            continue
-        for row in layout.row.iter_unpack(stretch):
-            if in_heap:
-                values = list(row[1:])
-                position = values.pop()
-                for i in in_heap:
-                    length = values[i]
-                    if length < 0:
-                        values[i] = None
-                    else:
-                        values[i] = _heap_read(crumb, position, length)
-                        position += length
-                head[HEAP_CONSUMED] = position
-                recorder.record(row[0], values)
-            else:
-                recorder.record(row[0], row[1:])
+        else:
+            for row in layout.row.iter_unpack(stretch):
+                if in_heap:
+                    values = list(row[1:])
+                    position = values.pop()
+                    for i in in_heap:
+                        length = values[i]
+                        if length < 0:
+                            values[i] = None
+                        else:
+                            values[i] = _heap_read(crumb, position, length)
+                            position += length
+                    head[HEAP_CONSUMED] = position
+                    recorder.record(row[0], values)
+                else:
+                    recorder.record(row[0], row[1:])
         first += n
         head[CONSUMED] = first
     return moved
