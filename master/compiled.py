@@ -1,4 +1,4 @@
-"""Small C helpers of the master (hotloop.c, csv_format.c), compiled on first use with the
+"""The master's C helper (hotloop.c), compiled on first use with the
 machine's C compiler into a cache folder (``$XDG_CACHE_HOME/auv-fmi``, else
 ``~/.cache/auv-fmi``), one file per source content, so that an edited source is compiled
 again and parallel first uses are safe. Without a compiler the callers fall back to

@@ -1,15 +1,13 @@
 """Results rows written to CSV by a child process, so that the run's process does not
-spend its time turning floats into text (about half a microsecond a value with repr, as
-much as a whole step of three C FMUs costs).
+spend its time turning floats into text (master.csv_text: about 0.05 us a value, but a
+300 s run of a system with 40 outputs has 1.2 million of them).
 
 The parent (:class:`CsvStream`) sends blocks of float64 rows through a pipe; the child
-(this file run as a script, standard library only) writes each row as ``repr`` of each
-value, so the file is byte for byte what the in-process writer gives: in C with the
-function repr() itself calls (master/csv_format.c, about twice as fast) when it compiled,
-else with repr(). On a run that
-fails, the parent still sends what it has and waits for the child, so no row is lost;
-if the parent dies, the child writes every block it received and ends at end of file.
-Only tables of Real (float64) columns go this way; others stay in process.
+(this file run as a script) writes them with master.csv_text, so the file is byte for
+byte what the in-process writer gives. On a run that fails, the parent still sends what
+it has and waits for the child, so no row is lost; if the parent dies, the child writes
+every block it received and ends at end of file. Only tables of Real (float64) columns
+go this way; others stay in process.
 """
 
 from __future__ import annotations
@@ -35,12 +33,11 @@ class CsvStream:
         self._errors = tempfile.TemporaryFile()
         # its own session: a Ctrl-C for the run must not stop the writer; it ends when the
         # parent closes the pipe
-        from master.compiled import compiled  # not at the top: the child has no master
-
-        formatter = compiled("csv_format")
+        # -I: neither PYTHONPATH nor the user's site folder; csv_text.py is passed to the
+        # child as a file, so that it does not need this package installed
         self._child = subprocess.Popen(
-            [sys.executable, "-I", "-S", __file__, str(path), str(columns),
-             str(formatter or "")],
+            [sys.executable, "-I", __file__, str(path), str(columns),
+             str(Path(__file__).with_name("csv_text.py"))],
             stdin=subprocess.PIPE, stdout=subprocess.DEVNULL, stderr=self._errors,
             start_new_session=True)
         self.block = array("d")
@@ -92,39 +89,30 @@ class CsvStream:
         raise self._error
 
 
-def _main(path: str, columns: int, formatter: str = "") -> None:
-    """Append each block from stdin to ``path``; with ``formatter`` (master/csv_format.c
-    compiled) the text is made in C by the function repr() calls, else with repr()."""
-    source = sys.stdin.buffer
-    rows = None
-    if formatter:
-        import ctypes
+def _main(path: str, columns: int, csv_text: str) -> None:
+    """Append each block from stdin to ``path``, written by the module ``csv_text``."""
+    import importlib.util
 
-        rows = ctypes.PyDLL(formatter).csv_rows
-        rows.restype = ctypes.c_size_t
-        rows.argtypes = [ctypes.c_void_p, ctypes.c_size_t, ctypes.c_size_t, ctypes.c_void_p]
-        text = bytearray()
+    import numpy as np
+
+    spec = importlib.util.spec_from_file_location("csv_text", csv_text)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    source = sys.stdin.buffer
     with open(path, "ab") as out:
         while True:
             head = source.read(HEADER)
             if len(head) < HEADER:
                 return
-            values = array("d")
-            values.frombytes(source.read(8 * int.from_bytes(head, "little")))
-            if rows is not None:
-                if len(text) < 32 * len(values):
-                    text = bytearray(32 * len(values))
-                where = (ctypes.c_char * len(text)).from_buffer(text)
-                n = rows(values.buffer_info()[0], len(values), columns, where)
-                del where
-                if n == 0 and values:
-                    raise MemoryError("the CSV formatter failed")
-                out.write(memoryview(text)[:n])
-            else:
-                out.write("".join(",".join(map(repr, values[i: i + columns])) + "\n"
-                                  for i in range(0, len(values), columns)).encode())
+            size = 8 * int.from_bytes(head, "little")
+            data = source.read(size)
+            whole = len(data) // (8 * columns) * 8 * columns  # less if the parent died
+            values = np.frombuffer(data[:whole], dtype="<f8").reshape(-1, columns)
+            out.write(module.rows_text(values))
             out.flush()
+            if len(data) < size:
+                return
 
 
 if __name__ == "__main__":
-    _main(sys.argv[1], int(sys.argv[2]), sys.argv[3] if len(sys.argv) > 3 else "")
+    _main(sys.argv[1], int(sys.argv[2]), sys.argv[3])

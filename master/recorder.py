@@ -4,9 +4,9 @@
 Columns keep their FMI type: in memory a NumPy structured array (as fmpy's
 ``simulate_fmu`` returns) with float64 for Real, int32 for Integer, int64 for Enumeration,
 bool for Boolean, str objects for String, and for FMI 3.0 the NumPy type of the same name
-(float32 ... uint64) and bytes objects for Binary; in the CSV numbers as Python writes them
-(Booleans as 1/0), Strings quoted with any quote doubled (RFC 4180), Binary values as
-quoted hexadecimal.
+(float32 ... uint64) and bytes objects for Binary; in the CSV numbers as master.csv_text
+writes them (the shortest decimal that reads back as the same double), Booleans as 1/0,
+Strings quoted with any quote doubled (RFC 4180), Binary values as quoted hexadecimal.
 """
 
 from __future__ import annotations
@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from master.csv_stream import CsvStream
+from master.csv_text import cell, line, rows_text
 
 FLUSH_ROWS = 200
 #: From this many expected rows on, a file of Real columns is written by a child process
@@ -75,10 +76,13 @@ def _quote(value: object) -> str:
 
 class Recorder:
     """Rows of (time, values...) to an in-memory table and/or a CSV file. ``kinds`` gives
-    the FMI type of each column (default: all Real)."""
+    the FMI type of each column (default: all Real). ``stream=False`` writes the file in
+    this process whatever its size: an isolated run's parent (master.isolation) only
+    watches the child that makes the FMU calls, so it formats the rows itself, as they
+    come, in parallel with the run, without a writer process to start."""
 
     def __init__(self, names: list[str], rows: int, path: Path | None = None,
-                 keep: bool = True, kinds: list[str] | None = None):
+                 keep: bool = True, kinds: list[str] | None = None, stream: bool = True):
         self.names = names
         kinds = kinds or ["Real"] * len(names)
         self.dtype = np.dtype([("time", np.float64)] +
@@ -99,7 +103,8 @@ class Recorder:
             path.parent.mkdir(parents=True, exist_ok=True)
             self._file = path.open("w", encoding="utf-8", newline="\n")
             self._file.write(",".join(_quote(n) for n in ["time", *names]) + "\n")
-            if rows >= STREAM_ROWS and sys.executable and all(k in FLOAT64 for k in kinds):
+            if stream and rows >= STREAM_ROWS and sys.executable and \
+                    all(k in FLOAT64 for k in kinds):
                 try:
                     self._stream = CsvStream(path, len(names) + 1)
                 except OSError:  # no child process here: write in this one
@@ -128,7 +133,7 @@ class Recorder:
             self._send(time, values)
         elif self._file is not None:
             if self._strings or self._binaries or self._booleans:
-                cells = [repr(time), *map(repr, values)]
+                cells = [cell(time), *map(cell, values)]
                 for i in self._booleans:
                     cells[i + 1] = "1" if values[i] else "0"
                 for i in self._strings:
@@ -137,7 +142,7 @@ class Recorder:
                     cells[i + 1] = _quote(bytes(values[i] or b"").hex())
                 self._lines.append(",".join(cells))
             else:
-                self._lines.append(",".join(map(repr, [time, *values])))
+                self._lines.append(line([time, *values]))
             if len(self._lines) >= FLUSH_ROWS:
                 self.flush()
         self.count += 1
@@ -154,10 +159,10 @@ class Recorder:
         if self._stream is not None:
             self._stream.block.frombytes(np.ascontiguousarray(rows).tobytes())
             self._send_if_full()
-        elif self._file is not None:
-            self._lines.extend(",".join(map(repr, row)) for row in rows.tolist())
-            if len(self._lines) >= FLUSH_ROWS:
-                self.flush()
+        elif self._file is not None and n:
+            self.flush()
+            self._file.flush()
+            self._file.buffer.write(rows_text(rows))  # ASCII: the bytes as they are
         if n:
             self.count += n
             self.last_time = float(rows[-1, 0])

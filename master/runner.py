@@ -147,7 +147,8 @@ class Runner:
         s = self.settings
         recorder = Recorder([str(e) for e in self.record], s.steps // s.output_every + 1,
                             Path(results_file) if results_file else None, keep,
-                            [self.checked.variable(e).type for e in self.record])
+                            [self.checked.variable(e).type for e in self.record],
+                            stream=not isolate)
         crashed: FmuCrashError | None = None
         try:
             if isolate:  # the child loads the FMUs (unpacked once) for this run

@@ -1,0 +1,44 @@
+"""Numbers as results-file text: each finite double as the shortest decimal that reads
+back as the same double (orjson's formatter, Ryu's algorithm: the digits repr() gives,
+about twenty times faster), non-finite values as Python writes them (``nan``, ``inf``,
+``-inf``, which numpy and fmpy read back).
+
+The one difference from repr() is the notation, not the number: orjson writes
+``0.00001`` and ``1e-7`` where repr() writes ``1e-05`` and ``1e-07``. Every writer of
+results files (master.recorder in process, master.csv_stream's child) uses this module,
+so a file is the same bytes whichever wrote it.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import orjson
+
+_NUMPY = orjson.OPT_SERIALIZE_NUMPY
+
+
+def cell(value: float | int) -> str:
+    """One number: a float as described above, an integer as repr() writes it."""
+    if isinstance(value, float) and math.isfinite(value):
+        return orjson.dumps(value).decode()
+    return repr(float(value)) if isinstance(value, float) else repr(value)
+
+
+def line(values: list) -> str:
+    """One row of Real values (Python floats or ints), comma-separated, no newline."""
+    text = orjson.dumps(values, option=_NUMPY)
+    if b"null" in text:  # a NaN or an infinity: orjson writes null for those
+        return ",".join(map(cell, values))
+    return text[1:-1].decode()
+
+
+def rows_text(rows: np.ndarray) -> bytes:
+    """Rows of a (n, columns) float64 array as CSV lines, each ending in a newline."""
+    rows = np.ascontiguousarray(rows, dtype=np.float64)
+    if rows.size == 0:
+        return b""
+    if not np.isfinite(rows).all():
+        return "".join(line(row) + "\n" for row in rows.tolist()).encode()
+    return orjson.dumps(rows, option=_NUMPY)[2:-2].replace(b"],[", b"\n") + b"\n"
