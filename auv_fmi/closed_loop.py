@@ -103,3 +103,25 @@ def with_parameters(scenario: Scenario, parameters: dict[str, float | bool]) -> 
                 raise KeyError(f"{component} has no parameter(s) {sorted(wrong)}")
             changes[target] = replace(current, **groups[component])
     return replace(scenario, **changes)
+
+
+def scenario_parameters(scenario: Scenario) -> dict[str, float | bool]:
+    """The values of ``scenario`` that differ from the paper's, as ``component.name``
+    for the co-simulation's system file (the inverse of :func:`with_parameters`), so that
+    a scenario defined here can be run on any system of these components, the C twins'
+    (systems/paper_native.ssd) included."""
+    from dataclasses import fields
+
+    default, values = Scenario(), {}
+    for component, target in (("plant", "vehicle"), ("plant", "disturbance"),
+                              ("reference", "helix"), ("controller", "controller")):
+        for f in fields(getattr(scenario, target)):
+            value = getattr(getattr(scenario, target), f.name)
+            if value != getattr(getattr(default, target), f.name):
+                values[f"{component}.{f.name}"] = value
+    for name, value, was in zip(STATE_NAMES, scenario.initial_state, default.initial_state):
+        if value != was:
+            values[f"plant.{name}0"] = value
+    if scenario.h_max != default.h_max:
+        values["plant.h_max"] = scenario.h_max
+    return values
