@@ -103,16 +103,46 @@ def test_twenty_clean_runs_in_a_minimal_environment(host, unzipped, identifier, 
 
 
 @pytest.mark.skipif(VALGRIND is None, reason="valgrind is not installed")
-@pytest.mark.parametrize("identifier", NAMES)
+@pytest.mark.parametrize("identifier", [name for name in NAMES if name not in PYTHON_FMUS])
 def test_valgrind_finds_no_invalid_access(host, unzipped, identifier, tmp_path, capsys):
-    steps = PYTHON_STEPS if identifier in PYTHON_FMUS else []
-    done = run_host(host, [*steps, *fmu_args(unzipped[identifier])],
-                    minimal_environment(tmp_path), valgrind=True)
+    done = run_host(host, fmu_args(unzipped[identifier]), minimal_environment(tmp_path),
+                    valgrind=True)
     with capsys.disabled():
         print(f"\n{identifier} under valgrind: {summary_line(done.stderr)}; "
               f"{len(invalid_accesses(done.stderr))} invalid read/write/free")
     assert done.returncode == 0 and ": ok" in done.stdout, done.stderr[-4000:]
     assert invalid_accesses(done.stderr) == [], done.stderr[-6000:]
+
+
+@pytest.fixture(scope="module")
+def python_fmus_under_valgrind(host, unzipped, tmp_path_factory):
+    """One valgrind run of every pythonfmu FMU in one host (Python under valgrind is
+    about 50 times slower; it starts once here, not once per FMU), with a second copy of
+    ARCController (two libraries of one FMU), in two cycles of load, 100 steps and
+    unload, the instances of the last cycle left alive at exit."""
+    folder = tmp_path_factory.mktemp("valgrind")
+    copy = folder / "copy"
+    shutil.copytree(unzipped["ARCController"], copy)
+    args = ["--cycles", "2", "--no-free", *PYTHON_STEPS, *fmu_args(copy),
+            *(arg for name in PYTHON_FMUS for arg in fmu_args(unzipped[name]))]
+    return run_host(host, args, minimal_environment(folder), valgrind=True)
+
+
+@pytest.mark.skipif(VALGRIND is None, reason="valgrind is not installed")
+@pytest.mark.parametrize("identifier", PYTHON_FMUS)
+def test_valgrind_finds_no_invalid_access_in_a_pythonfmu_fmu(python_fmus_under_valgrind,
+                                                             identifier, capsys):
+    """``identifier`` was loaded, stepped and left in the one run of them all: no invalid
+    access there (valgrind cannot tell one FMU's Python from another's, so a fault in
+    any fails them all)."""
+    done = python_fmus_under_valgrind
+    assert [line for line in done.stderr.splitlines()  # the host names a failing FMU
+            if line.startswith("fmi2_host:") and identifier in line] == []
+    assert done.returncode == 0 and ": ok" in done.stdout, done.stderr[-4000:]
+    assert invalid_accesses(done.stderr) == [], done.stderr[-6000:]
+    with capsys.disabled():
+        print(f"\n{identifier} under valgrind with the other pythonfmu FMUs: "
+              f"{summary_line(done.stderr)}")
 
 
 def paper_fmus(unzipped) -> list[str]:
@@ -142,17 +172,12 @@ def test_exit_is_clean_in_every_way_a_host_leaves(host, unzipped, case, tmp_path
 
 
 @pytest.mark.skipif(VALGRIND is None, reason="valgrind is not installed")
-def test_valgrind_with_two_copies_reloaded_and_left_alive(host, unzipped, tmp_path, capsys):
-    copy = tmp_path / "copy"
-    shutil.copytree(unzipped["ARCController"], copy)
-    args = ["--cycles", "2", "--no-free", "--steps", "100",
-            *fmu_args(unzipped["ARCController"]), *fmu_args(copy),
-            *fmu_args(unzipped["AUVPlant"]), *fmu_args(unzipped["HelixReference"])]
-    done = run_host(host, args, minimal_environment(tmp_path), valgrind=True)
-    with capsys.disabled():
-        print(f"\nfour FMUs, two cycles, left alive, under valgrind: "
-              f"{summary_line(done.stderr)}")
-    assert done.returncode == 0 and ": ok" in done.stdout, done.stderr[-4000:]
+def test_valgrind_with_two_copies_reloaded_and_left_alive(python_fmus_under_valgrind):
+    """The host of that run had two libraries of ARCController, loaded twice each and
+    left alive the second time, beside the other pythonfmu FMUs."""
+    done = python_fmus_under_valgrind
+    assert f"{len(PYTHON_FMUS) + 1} FMU(s), 2 instance(s) each, 100 steps, 2 cycle(s)" \
+        in done.stdout, done.stdout
     assert invalid_accesses(done.stderr) == [], done.stderr[-6000:]
 
 

@@ -26,7 +26,7 @@
 
 #include "fmi2Functions.h"
 
-#define MAX_FMUS 8
+#define MAX_FMUS 16
 #define MAX_VARS 64
 #define MAX_INSTANCES 4
 
@@ -180,7 +180,11 @@ int main(int argc, char **argv)
         else if (strcmp(argv[i], "--instances") == 0 && i + 1 < argc) instances = atoi(argv[++i]);
         else if (strcmp(argv[i], "--cycles") == 0 && i + 1 < argc) cycles = atoi(argv[++i]);
         else if (strcmp(argv[i], "--no-free") == 0) no_free = 1;
-        else if (strcmp(argv[i], "--fmu") == 0 && i + 3 < argc && n_fmus < MAX_FMUS) {
+        else if (strcmp(argv[i], "--fmu") == 0 && i + 3 < argc) {
+            if (n_fmus == MAX_FMUS) {
+                fprintf(stderr, "fmi2_host: at most %d FMUs\n", MAX_FMUS);
+                return 2;
+            }
             fmus[n_fmus].dir = argv[i + 1];
             fmus[n_fmus].identifier = argv[i + 2];
             fmus[n_fmus].guid = argv[i + 3];
