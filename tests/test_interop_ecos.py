@@ -29,9 +29,12 @@ def test_ecos_tracks_like_our_master(paper_ssd, tmp_path, record_property):
     assert not {"LD_PRELOAD", "PYTHONHOME", "PYTHONPATH"} & set(host_environment())
     archive = pack(paper_ssd, tmp_path / "paper.ssp")
     # 90 s: the approach and 30 s of tracking; what is checked is that ecos runs our FMUs
-    # as our master does (the paper's 300 s are checked in tests/test_paper_system.py)
+    # as our master does (the paper's 300 s are checked in tests/test_paper_system.py).
+    # Ours on the C twins, which are the pythonfmu FMUs within 1e-9 m
+    # (tests/test_native_controller.py), far below the bounds here
     theirs = run_ecos(archive, HORIZON, 0.01)
-    ours = simulate(paper_ssd, algorithm="jacobi", stop_time=HORIZON)
+    ours = simulate(paper_ssd.with_name("paper_native.ssd"), algorithm="jacobi",
+                    stop_time=HORIZON)
     # ecos ends at the last point before the stop time that its summed clock reaches (at
     # 90 s: 89.99 s; at 300 s: 300 s): compare the points both have
     n = len(theirs["time"])
