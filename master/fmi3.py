@@ -48,6 +48,7 @@ class Slave3(Slave):
 
     version = "3.0"
     access = ACCESS
+    status_prefix = "fmi3"  # fmi3Error, not fmi2Error, in messages
 
     def _create(self, unzipped) -> FMU3Slave:
         return FMU3Slave(guid=self.description.guid, unzipDirectory=str(unzipped),
@@ -87,6 +88,13 @@ class Slave3(Slave):
         """fmi3DoStep; the time reached if the FMU ended the simulation, else None."""
         self.call("fmi3DoStep", self.fmu.fmi3DoStep, self.fmu.component, t, h, True,
                   *self._refs, time=t)
+        return self.step_outcome(t, h)
+
+    def step_outcome(self, t: float, h: float) -> float | None:
+        """What the flags of the last fmi3DoStep [t, t + h] say (master.hotloop makes the
+        call in C with the same flags): the time reached if the FMU ended the
+        simulation, None if it simply stepped; an error if it asked for what the master
+        does not support."""
         event, terminate, early, reached = (flag.value for flag in self._flags)
         if terminate:
             return reached_time(reached, t, h)

@@ -1,5 +1,6 @@
 /*
- * The master's macro steps in C, for systems of native FMI 2.0 FMUs (master.hotloop).
+ * The master's macro steps in C, for systems of native FMI 2.0 and 3.0 FMUs
+ * (master.hotloop).
  *
  * One call advances a chunk of macro steps exactly as master.simulation.Simulation.advance
  * does (Gauss-Seidel in the plan's order or Jacobi, multi-rate): per component its
@@ -10,10 +11,13 @@
  *
  * Any status above fmi2Warning, and a non-finite output, ends the call at once with
  * what it was (hot_failure); Python then raises the error its own loop would have raised.
+ * So does an FMI 3.0 step that sets terminateSimulation, eventHandlingNeeded or
+ * earlyReturn (in the instance's own flags, which Python reads as after its own call).
  * Before each FMI call the component's code and the time go into the crumb (master.crumb)
  * when there is one, as Slave.call does.
  */
 #include <math.h>
+#include <stdbool.h>
 #include <stddef.h>
 #include <time.h>
 
@@ -23,9 +27,13 @@ typedef int (*get_int_t)(void *, const fmi2ValueReference *, size_t, int *);
 typedef int (*set_real_t)(void *, const fmi2ValueReference *, size_t, const double *);
 typedef int (*set_int_t)(void *, const fmi2ValueReference *, size_t, const int *);
 typedef int (*do_step_t)(void *, double, double, int);
+/* FMI 3.0: fmi3GetFloat64 ... with the number of values after the array, fmi3DoStep */
+typedef int (*get3_t)(void *, const fmi2ValueReference *, size_t, void *, size_t);
+typedef int (*set3_t)(void *, const fmi2ValueReference *, size_t, const void *, size_t);
+typedef int (*do_step3_t)(void *, double, double, bool, bool *, bool *, bool *, double *);
 
 enum { FMI2_WARNING = 1 };
-enum { WHAT_STEP = 0, WHAT_READ = 1, WHAT_WRITE = 2, WHAT_NONFINITE = 3 };
+enum { WHAT_STEP = 0, WHAT_READ = 1, WHAT_WRITE = 2, WHAT_NONFINITE = 3, WHAT_FLAGS = 4 };
 
 /* one value buffer: one fmi2Get... or fmi2Set... call on one instance */
 typedef struct {
@@ -33,9 +41,10 @@ typedef struct {
     void *instance;
     const fmi2ValueReference *refs;
     size_t n;
-    void *values;    /* double * when real, else int * */
+    void *values;    /* double * when real, else int * (fmi2Integer, fmi3Int32) */
     int real;
     int code;        /* of the call in the crumb */
+    int fmi3;        /* an FMI 3.0 function (the number of values after the array) */
 } hot_buffer;
 
 /* one term of an input: target[j] (=|+=) source[index] * factor + offset */
@@ -60,6 +69,9 @@ typedef struct {
     int first_read, n_reads;    /* hot_buffer indexes */
     int every;                  /* steps at t_k for k a multiple of every, over [t_k, t_k+every] */
     double fixed;               /* > 0: the step it always gets (it cannot vary its step) */
+    int fmi3;                   /* an FMI 3.0 instance: fmi3DoStep, with these flags */
+    bool *event, *terminate, *early;
+    double *last_successful;
 } hot_component;
 
 typedef struct {
@@ -121,8 +133,9 @@ static int write_inputs(const hot_plan *p, const hot_component *c, double t, int
             }
         }
         mark(p, b->code, t);
-        int status = b->real ? ((set_real_t)b->function)(b->instance, b->refs, b->n, b->values)
-                             : ((set_int_t)b->function)(b->instance, b->refs, b->n, b->values);
+        int status = b->fmi3 ? ((set3_t)b->function)(b->instance, b->refs, b->n, b->values, b->n)
+                     : b->real ? ((set_real_t)b->function)(b->instance, b->refs, b->n, b->values)
+                               : ((set_int_t)b->function)(b->instance, b->refs, b->n, b->values);
         if (status > FMI2_WARNING) {
             *buffer = write->write;
             return status;
@@ -137,8 +150,9 @@ static int read_outputs(const hot_plan *p, const hot_component *c, double t, int
     for (int r = c->first_read; r < c->first_read + c->n_reads; r++) {
         const hot_buffer *b = &p->buffers[r];
         mark(p, b->code, t);
-        int status = b->real ? ((get_real_t)b->function)(b->instance, b->refs, b->n, b->values)
-                             : ((get_int_t)b->function)(b->instance, b->refs, b->n, b->values);
+        int status = b->fmi3 ? ((get3_t)b->function)(b->instance, b->refs, b->n, b->values, b->n)
+                     : b->real ? ((get_real_t)b->function)(b->instance, b->refs, b->n, b->values)
+                               : ((get_int_t)b->function)(b->instance, b->refs, b->n, b->values);
         *buffer = r;
         if (status > FMI2_WARNING)
             return status;
@@ -239,9 +253,14 @@ int hot_advance(const hot_plan *p, long first, long last, const double *times,
                 WRITE(i, t);
             const double h = c->fixed > 0 ? c->fixed : at[c->every] - t;
             mark(p, c->step_code, t);
-            int status = ((do_step_t)c->do_step)(c->instance, t, h, 1);
+            int status = c->fmi3 ? ((do_step3_t)c->do_step)(c->instance, t, h, true, c->event,
+                                                             c->terminate, c->early,
+                                                             c->last_successful)
+                                 : ((do_step_t)c->do_step)(c->instance, t, h, 1);
             if (status > FMI2_WARNING)
                 return fail(failure, k, i, WHAT_STEP, -1, status, t, h);
+            if (c->fmi3 && (*c->event || *c->terminate || *c->early))
+                return fail(failure, k, i, WHAT_FLAGS, -1, status, t, h);
             if (!p->jacobi)
                 READ(i, at[c->every]);
         }

@@ -1,19 +1,19 @@
-"""The macro steps in C for systems of native FMI 2.0 FMUs (master/hotloop.c).
+"""The macro steps in C for systems of native FMI 2.0 and 3.0 FMUs (master/hotloop.c).
 
 :meth:`master.simulation.Simulation.advance` hands its steps to :class:`HotLoop` when
-every component is a native FMI 2.0 FMU (no pythonfmu slave, no FMI 1.0 or 3.0; one
+every component is a native FMI 2.0 or 3.0 FMU (no pythonfmu slave, no FMI 1.0; one
 communication step or several, multi-rate), no input series or progress callback is
-given, and every
-connected and recorded variable is Real, Integer, Enumeration or Boolean without a value
-map. The C routine runs chunks of :data:`CHUNK` steps calling the FMUs' own functions on
-the Python buffers' arrays; Python records each chunk's rows and turns a failure into the
-error its own loop raises (master.simulation keeps that loop as the reference and for
-every other system). Results are bit-identical (tests/test_hotloop.py).
+given, and every connected and recorded variable is, in FMI 2.0, Real, Integer,
+Enumeration or Boolean, in FMI 3.0 Float64 or Int32, without a value map. The C routine
+runs chunks of :data:`CHUNK` steps calling the FMUs' own functions on the Python
+buffers' arrays; Python records each chunk's rows and turns a failure into the error its
+own loop raises (master.simulation keeps that loop as the reference and for every other
+system). Results are bit-identical (tests/test_hotloop.py).
 
 Ctrl-C is honoured between chunks (about 1000 steps). The library is compiled once from
 hotloop.c (master.compiled); without a C compiler the Python loop runs, with one log
-line saying so. ``MASTER_HOT_LOOP=0`` in
-the environment (or ``master.hotloop.ENABLED = False``) turns it off.
+line saying so. ``MASTER_HOT_LOOP=0`` in the environment (or ``master.hotloop.ENABLED =
+False``) turns it off.
 """
 
 from __future__ import annotations
@@ -30,14 +30,16 @@ from master.errors import Interrupted
 CHUNK = 1024
 ENABLED = os.environ.get("MASTER_HOT_LOOP", "1") != "0"
 #: the ValueBuffer kinds the C routine reads and writes (int arrays: FMI 2.0's fmi2Integer
-#: and fmi2Boolean are both int)
-REAL, INT = ("Real",), ("Integer", "Enumeration", "Boolean")
-WHAT_STEP, WHAT_READ, WHAT_WRITE, WHAT_NONFINITE = range(4)
+#: and fmi2Boolean are both int; FMI 3.0's fmi3Int32 too, its Boolean is one byte)
+REAL, INT = ("Real", "Float64"), ("Integer", "Enumeration", "Boolean")
+INT3 = ("Int32",)
+WHAT_STEP, WHAT_READ, WHAT_WRITE, WHAT_NONFINITE, WHAT_FLAGS = range(5)
 
 
 class Buffer(Structure):
     _fields_ = [("function", c_void_p), ("instance", c_void_p), ("refs", c_void_p),
-                ("n", c_size_t), ("values", c_void_p), ("real", c_int), ("code", c_int)]
+                ("n", c_size_t), ("values", c_void_p), ("real", c_int), ("code", c_int),
+                ("fmi3", c_int)]
 
 
 class Term(Structure):
@@ -52,7 +54,9 @@ class Write(Structure):
 class Component(Structure):
     _fields_ = [("do_step", c_void_p), ("instance", c_void_p), ("step_code", c_int),
                 ("first_write", c_int), ("n_writes", c_int), ("first_read", c_int),
-                ("n_reads", c_int), ("every", c_int), ("fixed", c_double)]
+                ("n_reads", c_int), ("every", c_int), ("fixed", c_double),
+                ("fmi3", c_int), ("event", c_void_p), ("terminate", c_void_p),
+                ("early", c_void_p), ("last_successful", c_void_p)]
 
 
 class Recorded(Structure):
@@ -100,9 +104,15 @@ def _instance(slave) -> int:
     return component.value if isinstance(component, c_void_p) else component
 
 
-def why_not(simulation, progress, plain: type) -> str | None:
+def _kinds(slave) -> tuple[str, ...]:
+    """The ValueBuffer kinds the C routine passes for ``slave``'s FMI version."""
+    return REAL + (INT3 if slave.version == "3.0" else INT)
+
+
+def why_not(simulation, progress, plain: tuple[type, ...]) -> str | None:
     """Why ``simulation`` cannot use the hot loop (None: it can). ``plain``: the FMI 2.0
-    Slave class (a subclass is another FMI version)."""
+    and 3.0 Slave classes (any other, a subclass included, is not a native FMU the C
+    routine can call)."""
     if not ENABLED:
         return "turned off"
     if progress is not None:
@@ -111,16 +121,18 @@ def why_not(simulation, progress, plain: type) -> str | None:
         return "input series"
     s = simulation.settings
     for name, slave in simulation.slaves.items():
-        if type(slave) is not plain:
-            return f"component {name} is not an FMI 2.0 FMU"
+        if type(slave) not in plain:
+            return f"component {name} is not an FMI 2.0 or 3.0 FMU"
         if slave.pythonfmu:
             return f"component {name} is a Python FMU"
     for name, buffers in simulation.reads.items():
-        if any(b.kind not in REAL + INT for b in buffers):
+        kinds = _kinds(simulation.slaves[name])
+        if any(b.kind not in kinds for b in buffers):
             return f"component {name} has outputs of a type the C loop does not pass"
     for name, writes in simulation.writes.items():
+        kinds = _kinds(simulation.slaves[name])
         for buffer, _, adds, maps in writes:
-            if maps or (adds and buffer.kind not in REAL) or buffer.kind not in REAL + INT:
+            if maps or (adds and buffer.kind not in REAL) or buffer.kind not in kinds:
                 return f"component {name}: a mapped, summed or String input"
     if s.output_every > 2**31 - 1:
         return "output interval"
@@ -140,14 +152,15 @@ class HotLoop:
         buffers, self.buffer_objects, terms, writes, components = [], [], [], [], []
 
         def add_buffer(slave, buffer, setter: bool) -> int:
-            kind = buffer.kind
-            function = getattr(slave.fmu.dll, f"fmi2{'Set' if setter else 'Get'}"
-                               f"{slave.access[kind]}")
-            what = f"fmi2{'Set' if setter else 'Get'}{kind}"
+            kind, fmi3 = buffer.kind, slave.version == "3.0"
+            call = f"{'fmi3' if fmi3 else 'fmi2'}{'Set' if setter else 'Get'}"
+            function = getattr(slave.fmu.dll, f"{call}{slave.access[kind]}")
+            what = f"{call}{slave.access[kind] if fmi3 else kind}"  # as the slave names it
             code = slave.code(what) if crumb is not None else 0
             buffers.append(Buffer(_address(function), _instance(slave),
                                   ctypes.addressof(buffer.refs), buffer.size,
-                                  ctypes.addressof(buffer.values), kind in REAL, code))
+                                  ctypes.addressof(buffer.values), kind in REAL, code,
+                                  fmi3))
             self.buffer_objects.append((buffer, what))
             return len(buffers) - 1
 
@@ -170,11 +183,14 @@ class HotLoop:
                 add_buffer(slave, buffer, False)
             every, value = ratio.get(name, (1, s.step))
             variable = slave.description.coSimulation.canHandleVariableCommunicationStepSize
+            fmi3 = slave.version == "3.0"
+            flags = [ctypes.addressof(flag) for flag in slave._flags] if fmi3 else [None] * 4
+            step = "fmi3DoStep" if fmi3 else "fmi2DoStep"
             components.append(Component(
-                _address(slave.fmu.dll.fmi2DoStep), _instance(slave),
-                slave.code("fmi2DoStep") if crumb is not None else 0,
+                _address(getattr(slave.fmu.dll, step)), _instance(slave),
+                slave.code(step) if crumb is not None else 0,
                 first_write, len(writes) - first_write, first_read,
-                len(buffers) - first_read, every, 0.0 if variable else value))
+                len(buffers) - first_read, every, 0.0 if variable else value, fmi3, *flags))
         recorded = []
         for buffer, index in simulation.record_from:
             size = ctypes.sizeof(buffer.values._type_)
@@ -247,7 +263,12 @@ class HotLoop:
         f, simulation = self.failure, self.simulation
         name = self.order[f.component]
         slave = simulation.slaves[name]
+        if f.what == WHAT_FLAGS:  # FMI 3.0: the flags of a step that went well
+            reached = slave.step_outcome(f.time, f.h)  # raises for an event, early return
+            simulation.ended(name, reached, recorder)
         if f.what == WHAT_STEP:
+            if slave.version == "3.0":
+                raise slave.failed_call("fmi3DoStep", f.status, f.time)
             error = slave.failed_call("fmi2DoStep", f.status, f.time)
             simulation.ended(name, slave.after_failed_step(error, f.time, f.h), recorder)
         buffer, what = self.buffer_objects[f.buffer]

@@ -507,8 +507,13 @@ class Simulation:
         s = self.settings
         fixed = [n for n, slave in self.slaves.items()
                  if not slave.description.coSimulation.canHandleVariableCommunicationStepSize]
-        self.hot_loop = hotloop.why_not(self, progress, Slave) is None
-        if self.hot_loop:  # native FMI 2.0 FMUs: the same steps in C (master.hotloop)
+        native: tuple[type, ...] = (Slave,)
+        if any(slave.version == "3.0" for slave in self.slaves.values()):
+            from master.fmi3 import Slave3  # imported already: a slave is one
+
+            native += (Slave3,)
+        self.hot_loop = hotloop.why_not(self, progress, native) is None
+        if self.hot_loop:  # native FMI 2.0/3.0 FMUs: the same steps in C (master.hotloop)
             hot = hotloop.HotLoop(self)
             try:
                 return hot.advance(recorder, first, last)

@@ -1,9 +1,10 @@
 """master.hotloop: the macro steps in C give the same bits as the Python loop (the
 reference) on every system that qualifies, both algorithms, multi-rate and an FMU that
-cannot vary its step, connections with a linear
-transformation, sums, Integer, Enumeration and Boolean connections, an FMU that ends the
-simulation; a failed step, a NaN output and Ctrl-C end the run with the messages of the
-Python loop; and what does not qualify falls back to the Python loop."""
+cannot vary its step, connections with a linear transformation, sums, Integer,
+Enumeration and Boolean connections, an FMU that ends the simulation, FMI 3.0 FMUs
+(alone and beside FMI 2.0 ones); a failed step, a NaN output and Ctrl-C end the run with
+the messages of the Python loop; and what does not qualify falls back to the Python
+loop."""
 
 from __future__ import annotations
 
@@ -31,7 +32,7 @@ def lab(tmp_path_factory) -> Path:
     folder = tmp_path_factory.mktemp("hotloop")
     for name, source in (("Crasher", "crasher_c"), ("Integrator", "integrator_c"),
                          ("Stopper", "stopper_c"), ("AllTypes", "alltypes_c"),
-                         ("StepProbe", "stepprobe_c")):
+                         ("StepProbe", "stepprobe_c"), ("AllTypes3", "alltypes3_c")):
         build_c_fmu(name, DATA / source, folder)
     return folder
 
@@ -108,6 +109,84 @@ def test_multi_rate_and_a_fixed_step_fmu_give_the_same_bits(lab, monkeypatch, al
     assert fast.table.tobytes() == slow.table.tobytes()
 
 
+@pytest.mark.parametrize("algorithm", ["gauss-seidel", "jacobi"])
+def test_the_native_system_with_the_fmi3_plant_gives_the_same_bits(paper_ssd, monkeypatch,
+                                                                   tmp_path, algorithm):
+    """systems/paper_native.ssd with AUVPlantC3 (FMI 3.0) for AUVPlantC: fmi3DoStep and
+    fmi3Get/SetFloat64 from C, beside the FMI 2.0 controller and reference; the plant's
+    positions are the FMI 2.0 plant's."""
+    native = paper_ssd.with_name("paper_native.ssd")
+    ssd = paper_ssd.with_name("paper_native_c3.ssd")
+    ssd.write_text(native.read_text().replace("AUVPlantC.fmu", "AUVPlantC3.fmu"))
+    fast, slow = both(ssd, monkeypatch, tmp_path / "r.csv", algorithm=algorithm,
+                      stop_time=30.0)
+    assert len(fast.table) == 3001
+    assert fast.table.tobytes() == slow.table.tobytes()
+    assert (tmp_path / "r.True.csv").read_bytes() == (tmp_path / "r.False.csv").read_bytes()
+    with Runner(native, algorithm=algorithm, stop_time=30.0) as runner:
+        fmi2 = runner.run()
+    for name in ("plant.x", "plant.y", "plant.z"):
+        assert abs(fast[name] - fmi2[name]).max() <= 1e-9, name
+
+
+def _fmi3_chain(lab: Path, name: str, **at: float) -> Path:
+    """AllTypes (FMI 2.0) -> AllTypes3 (FMI 3.0) -> AllTypes3: Real to Float64, Float64
+    and Int32 between the FMI 3.0 ones; ``at``: the last one's stop_at, fail_at,
+    event_at, nan_at (tests/data/alltypes3_c)."""
+    last = {key: ("Real", repr(value)) for key, value in at.items()}
+    return write_system(lab, name, component("a", "AllTypes.fmu", {"r_in": ("Real", "3")}) +
+                        component("b", "AllTypes3.fmu") + component("c", "AllTypes3.fmu", last),
+                        [("a", "r_out", "b", "float64_in"), ("b", "float64_out", "c",
+                                                              "float64_in"),
+                         ("b", "int32_out", "c", "int32_in")], stop=0.9)
+
+
+FMI3_RECORD = ["a.r_out", "b.float64_out", "b.int32_out", "c.float64_in", "c.float64_out",
+               "c.int32_out"]
+
+
+@pytest.mark.parametrize("algorithm", ["gauss-seidel", "jacobi"])
+def test_fmi3_fmus_beside_fmi2_ones_multi_rate_and_ending(lab, monkeypatch, algorithm):
+    for steps in ({}, {"b": 0.03, "c": 0.05}):
+        fast, slow = both(_fmi3_chain(lab, "chain3"), monkeypatch, algorithm=algorithm,
+                          component_steps=steps, record=FMI3_RECORD)
+        assert fast.table.tobytes() == slow.table.tobytes(), steps
+        assert fast["c.int32_out"][-1] == 7 + 7 and fast["c.float64_out"][-1] == 2.0 + 2.0 + \
+            fast["a.r_out"][-1]
+    fast, slow = both(_fmi3_chain(lab, "ends3", stop_at=0.255), monkeypatch,
+                      algorithm=algorithm, record=FMI3_RECORD)
+    assert fast.table.tobytes() == slow.table.tobytes()
+    assert fast.info["ended_by"] == slow.info["ended_by"] == {"component": "c",
+                                                              "time": 0.255}
+    assert fast.time[-1] == 0.255
+
+
+@pytest.mark.parametrize(("at", "words"), [
+    ({"fail_at": 0.25}, "component c: fmi3DoStep failed at t = 0.24 s with fmi3Error"),
+    ({"event_at": 0.25}, "component c: fmi3DoStep at t = 0.24 s asked for event handling"),
+    ({"nan_at": 0.25}, "component c: output float64_out = nan at t = 0.25 s is not finite"),
+])
+def test_an_fmi3_failure_gives_the_python_loop_s_error(lab, monkeypatch, at, words):
+    fast, slow = both(_fmi3_chain(lab, f"fails3_{next(iter(at))}", **at), monkeypatch,
+                      record=FMI3_RECORD)
+    assert isinstance(fast, SimulationError) and str(fast) == str(slow), (fast, slow)
+    assert words in str(fast)
+
+
+def test_an_fmi3_type_the_c_loop_does_not_pass_runs_in_python(lab, monkeypatch):
+    ssd = write_system(lab, "float32", component("a", "AllTypes3.fmu") +
+                       component("b", "AllTypes3.fmu"), [("a", "float32_out", "b",
+                                                          "float32_in")], stop=0.05)
+    monkeypatch.setattr(hotloop, "ENABLED", True)
+    with Runner(ssd, record=["b.float32_out"]) as runner:
+        runner.run()
+        assert not runner.simulation.hot_loop
+        from master.fmi3 import Slave3
+
+        assert hotloop.why_not(runner.simulation, None, (Slave, Slave3)) == \
+            "component a has outputs of a type the C loop does not pass"
+
+
 def test_integer_enumeration_and_boolean_connections(lab, monkeypatch, tmp_path):
     values = {"r_in": ("Real", "4"), "i_in": ("Integer", "5"), "i_param": ("Integer", "7"),
               "e_in": ("Enumeration", "Fast"), "b_param": ("Boolean", "true")}
@@ -169,12 +248,12 @@ def test_a_progress_callback_or_a_python_fmu_runs_in_python(lab, paper_ssd, monk
     with Runner(_transformed(lab), stop_time=0.05) as runner:
         runner.run(progress=lambda t, a, b: None)
         assert not runner.simulation.hot_loop
-        assert hotloop.why_not(runner.simulation, print, Slave) == \
+        assert hotloop.why_not(runner.simulation, print, (Slave,)) == \
             "a progress callback needs every step"
     with Runner(paper_ssd, stop_time=0.05) as runner:
         runner.run()
         assert not runner.simulation.hot_loop
-        assert hotloop.why_not(runner.simulation, None, Slave) == \
+        assert hotloop.why_not(runner.simulation, None, (Slave,)) == \
             "component reference is a Python FMU"
 
 

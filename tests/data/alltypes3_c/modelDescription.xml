@@ -56,6 +56,9 @@
     <Enumeration name="e_in" valueReference="132" declaredType="Mode" causality="input" start="1"/>
     <Enumeration name="e_out" valueReference="133" declaredType="Mode" causality="output" initial="calculated" description="e_in"/>
     <Float64 name="stop_at" valueReference="141" causality="parameter" variability="fixed" start="1e300" description="the FMU ends the simulation at this time"/>
+    <Float64 name="fail_at" valueReference="142" causality="parameter" variability="fixed" start="1e300" description="the step that reaches this time returns fmi3Error"/>
+    <Float64 name="event_at" valueReference="143" causality="parameter" variability="fixed" start="1e300" description="the step that reaches this time asks for event handling"/>
+    <Float64 name="nan_at" valueReference="144" causality="parameter" variability="fixed" start="1e300" description="float64_out is NaN from this time on"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="3"/>

@@ -4,7 +4,10 @@
  * followed by bin_in; Enumeration: e_out = e_in. Value references: 10 k + 1 (parameter),
  * 10 k + 2 (input), 10 k + 3 (output) for the k-th type of TYPES below. The outputs are
  * computed when initialisation ends and after every step. The step that reaches stop_at
- * (value reference 141) stops there and asks to terminate the simulation. */
+ * (value reference 141) stops there and asks to terminate the simulation; the one that
+ * reaches fail_at (142) returns fmi3Error, event_at (143) asks for event handling, and
+ * from nan_at (144) on float64_out is NaN. */
+#include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -29,7 +32,7 @@ typedef struct {
     fmi3Byte Binary[3][MAX_BINARY];
     size_t BinarySize[3];
     fmi3Int64 Enumeration[3];
-    fmi3Float64 stop_at;
+    fmi3Float64 at[4]; /* stop_at, fail_at, event_at, nan_at: value references 141 ... 144 */
     fmi3LogMessageCallback log;
     fmi3InstanceEnvironment environment;
 } Model;
@@ -51,7 +54,7 @@ static void defaults(Model *m)
     m->String[0] = copy("p"); m->String[1] = copy(""); m->String[2] = copy("");
     m->Binary[0][0] = 0xab; m->BinarySize[0] = 1; m->BinarySize[1] = m->BinarySize[2] = 0;
     m->Enumeration[0] = 2; m->Enumeration[1] = 1; m->Enumeration[2] = 1;
-    m->stop_at = 1e300;
+    m->at[0] = m->at[1] = m->at[2] = m->at[3] = 1e300;
 }
 
 static void outputs(Model *m)
@@ -134,9 +137,15 @@ fmi3Status fmi3DoStep(fmi3Instance instance, fmi3Float64 t, fmi3Float64 h, fmi3B
     Model *m = (Model *)instance;
     (void)noPrior;
     outputs(m);
-    *eventHandlingNeeded = *earlyReturn = fmi3False;
-    *terminateSimulation = t + h >= m->stop_at - 1e-12;
-    *lastSuccessfulTime = *terminateSimulation ? m->stop_at : t + h;
+    if (t + h >= m->at[3] - 1e-12) m->Float64[2] = NAN;
+    *earlyReturn = fmi3False;
+    *eventHandlingNeeded = t + h >= m->at[2] - 1e-12;
+    *terminateSimulation = t + h >= m->at[0] - 1e-12;
+    *lastSuccessfulTime = *terminateSimulation ? m->at[0] : t + h;
+    if (t + h >= m->at[1] - 1e-12) {
+        if (m->log) m->log(m->environment, fmi3Error, "logStatusError", "failing as told");
+        return fmi3Error;
+    }
     return fmi3OK;
 }
 
@@ -150,7 +159,8 @@ fmi3Status fmi3DoStep(fmi3Instance instance, fmi3Float64 t, fmi3Float64 h, fmi3B
         for (i = 0; i < n; i++) {                                                              \
             int j = slot(vr[i], k, 0), e = k == 8 ? slot(vr[i], K_ENUMERATION, 0) : -1;        \
             if (e >= 0) { values[i] = (type)m->Enumeration[e]; continue; }                     \
-            if (k == 1 && vr[i] == 141) { values[i] = (type)m->stop_at; continue; }            \
+            if (k == 1 && vr[i] >= 141 && vr[i] <= 144) { values[i] = (type)m->at[vr[i] - 141]; \
+                continue; }                                                                    \
             if (j < 0) return refuse(m, vr[i], "fmi3Get" #name);                               \
             values[i] = m->name[j];                                                            \
         }                                                                                      \
@@ -165,7 +175,9 @@ fmi3Status fmi3DoStep(fmi3Instance instance, fmi3Float64 t, fmi3Float64 h, fmi3B
         for (i = 0; i < n; i++) {                                                              \
             int j = slot(vr[i], k, 1), e = k == 8 ? slot(vr[i], K_ENUMERATION, 1) : -1;        \
             if (e >= 0) { m->Enumeration[e] = (fmi3Int64)values[i]; continue; }                \
-            if (k == 1 && vr[i] == 141) { m->stop_at = (fmi3Float64)values[i]; continue; }     \
+            if (k == 1 && vr[i] >= 141 && vr[i] <= 144) {                                     \
+                m->at[vr[i] - 141] = (fmi3Float64)values[i];                                   \
+                continue; }                                                                    \
             if (j < 0) return refuse(m, vr[i], "fmi3Set" #name);                               \
             m->name[j] = values[i];                                                            \
         }                                                                                      \
