@@ -3,6 +3,7 @@ status codes instead of exceptions, and the FMU's log messages."""
 
 from __future__ import annotations
 
+import os
 import shutil
 import subprocess
 import sys
@@ -170,3 +171,22 @@ def auv_fmi(*args: str, cwd: Path, timeout: float = 600) -> subprocess.Completed
                           timeout=timeout)
     assert done.returncode not in CRASHES, done.stderr
     return done
+
+
+def once_per_session(tmp_path_factory, name: str, compute):
+    """``compute()``'s JSON-serialisable result, computed once per test session also when
+    pytest-xdist runs several worker processes (a module-scoped fixture would run once
+    per worker that gets one of its tests): the first worker computes it under a lock in
+    the session's shared temporary folder, the others wait and read it."""
+    import fcntl
+    import json
+
+    if not os.environ.get("PYTEST_XDIST_WORKER"):
+        return compute()
+    shared = tmp_path_factory.getbasetemp().parent
+    result = shared / f"{name}.json"
+    with (shared / f"{name}.lock").open("w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not result.exists():
+            result.write_text(json.dumps(compute()))
+    return json.loads(result.read_text())

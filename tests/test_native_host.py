@@ -20,7 +20,7 @@ from fmpy import extract
 from auv_fmi.build import C_FMUS, FMUS, PYTHON_HOST_CONFIG, fmi_version, have_c_toolchain
 from auv_fmi.runners.native import compile_host, minimal_environment
 from auv_fmi.runners.native import fmu_args as host_args
-from tests.fmu_tools import auv_fmi
+from tests.fmu_tools import auv_fmi, once_per_session
 
 if not sys.platform.startswith("linux"):
     pytest.skip("the status bridge and this host are for Linux", allow_module_level=True)
@@ -88,18 +88,48 @@ def summary_line(valgrind_output: str) -> str:
     return re.search(r"ERROR SUMMARY: [^\n]*", valgrind_output).group(0)
 
 
-@pytest.mark.parametrize("identifier", NAMES)
-def test_twenty_clean_runs_in_a_minimal_environment(host, unzipped, identifier, tmp_path,
-                                                    capsys):
+def twenty_runs(host: Path, args: list[str], folder: Path) -> list[dict]:
     """Start, step and exit twenty times: the exit path (the interpreter's, the FMU's
     threads) is what can fail now and then, not the steps (100 per instance)."""
-    args = ["--steps", "100", *fmu_args(unzipped[identifier])]
-    codes = [run_host(host, args, minimal_environment(tmp_path)) for _ in range(20)]
-    clean = [done for done in codes if done.returncode == 0 and ": ok" in done.stdout]
+    codes = [run_host(host, ["--steps", "100", *args], minimal_environment(folder))
+             for _ in range(20)]
+    return [{"returncode": d.returncode, "stdout": d.stdout, "stderr": d.stderr[-2000:]}
+            for d in codes]
+
+
+def assert_clean(runs: list[dict], what: str, capsys) -> None:
+    clean = [run for run in runs if run["returncode"] == 0 and ": ok" in run["stdout"]]
     with capsys.disabled():
-        print(f"\n{identifier}: {len(clean)} of 20 clean exits, 2 instances x 100 steps each")
-    assert len(clean) == 20, [(d.returncode, d.stderr[-2000:]) for d in codes
-                              if d not in clean]
+        print(f"\n{what}: {len(clean)} of 20 clean exits, 2 instances x 100 steps each")
+    assert len(clean) == 20, [(run["returncode"], run["stderr"]) for run in runs
+                              if run not in clean]
+
+
+@pytest.mark.parametrize("identifier", [name for name in NAMES if name not in PYTHON_FMUS]
+                         + ["ARCController"])
+def test_twenty_clean_runs_in_a_minimal_environment(host, unzipped, identifier, tmp_path,
+                                                    capsys):
+    """Each C FMU alone, and ARCController (the FMU other tools import) alone."""
+    assert_clean(twenty_runs(host, fmu_args(unzipped[identifier]), tmp_path), identifier,
+                 capsys)
+
+
+@pytest.fixture(scope="module")
+def twenty_runs_of_every_pythonfmu_fmu(host, unzipped, tmp_path_factory) -> list[dict]:
+    """Twenty runs of one host with every pythonfmu FMU (one Python for all), once per
+    session."""
+    args = [arg for name in PYTHON_FMUS for arg in fmu_args(unzipped[name])]
+    return once_per_session(tmp_path_factory, "twenty_pythonfmu_runs", lambda: twenty_runs(
+        host, args, tmp_path_factory.mktemp("twenty")))
+
+
+@pytest.mark.parametrize("identifier", PYTHON_FMUS)
+def test_twenty_clean_runs_of_a_pythonfmu_fmu_beside_the_others(
+        twenty_runs_of_every_pythonfmu_fmu, identifier, capsys):
+    runs = twenty_runs_of_every_pythonfmu_fmu
+    assert [line for run in runs for line in run["stderr"].splitlines()
+            if line.startswith("fmi2_host:") and identifier in line] == []
+    assert_clean(runs, f"{identifier} with the other pythonfmu FMUs", capsys)
 
 
 @pytest.mark.skipif(VALGRIND is None, reason="valgrind is not installed")
@@ -114,35 +144,27 @@ def test_valgrind_finds_no_invalid_access(host, unzipped, identifier, tmp_path, 
     assert invalid_accesses(done.stderr) == [], done.stderr[-6000:]
 
 
-@pytest.fixture(scope="module")
-def python_fmus_under_valgrind(host, unzipped, tmp_path_factory):
-    """One valgrind run of every pythonfmu FMU in one host (Python under valgrind is
-    about 50 times slower; it starts once here, not once per FMU), with a second copy of
+@pytest.mark.skipif(VALGRIND is None, reason="valgrind is not installed")
+def test_valgrind_finds_no_invalid_access_in_any_pythonfmu_fmu(host, unzipped, tmp_path,
+                                                               capsys):
+    """Every pythonfmu FMU in one host under valgrind (Python under valgrind is about 50
+    times slower; it starts once here, not once per FMU), with a second copy of
     ARCController (two libraries of one FMU), in two cycles of load, 100 steps and
-    unload, the instances of the last cycle left alive at exit."""
-    folder = tmp_path_factory.mktemp("valgrind")
-    copy = folder / "copy"
+    unload, the instances of the last cycle left alive at exit. Valgrind cannot tell one
+    FMU's Python from another's; the host names an FMU whose call fails."""
+    copy = tmp_path / "copy"
     shutil.copytree(unzipped["ARCController"], copy)
     args = ["--cycles", "2", "--no-free", *PYTHON_STEPS, *fmu_args(copy),
             *(arg for name in PYTHON_FMUS for arg in fmu_args(unzipped[name]))]
-    return run_host(host, args, minimal_environment(folder), valgrind=True)
-
-
-@pytest.mark.skipif(VALGRIND is None, reason="valgrind is not installed")
-@pytest.mark.parametrize("identifier", PYTHON_FMUS)
-def test_valgrind_finds_no_invalid_access_in_a_pythonfmu_fmu(python_fmus_under_valgrind,
-                                                             identifier, capsys):
-    """``identifier`` was loaded, stepped and left in the one run of them all: no invalid
-    access there (valgrind cannot tell one FMU's Python from another's, so a fault in
-    any fails them all)."""
-    done = python_fmus_under_valgrind
-    assert [line for line in done.stderr.splitlines()  # the host names a failing FMU
-            if line.startswith("fmi2_host:") and identifier in line] == []
-    assert done.returncode == 0 and ": ok" in done.stdout, done.stderr[-4000:]
-    assert invalid_accesses(done.stderr) == [], done.stderr[-6000:]
+    done = run_host(host, args, minimal_environment(tmp_path), valgrind=True)
     with capsys.disabled():
-        print(f"\n{identifier} under valgrind with the other pythonfmu FMUs: "
-              f"{summary_line(done.stderr)}")
+        print(f"\n{', '.join(PYTHON_FMUS)} and a copy of ARCController, two cycles, left "
+              f"alive, under valgrind: {summary_line(done.stderr)}; "
+              f"{len(invalid_accesses(done.stderr))} invalid read/write/free")
+    assert done.returncode == 0, done.stderr[-4000:]
+    assert f"{len(PYTHON_FMUS) + 1} FMU(s), 2 instance(s) each, 100 steps, 2 cycle(s), " \
+        "exit without freeing: ok" in done.stdout, done.stdout
+    assert invalid_accesses(done.stderr) == [], done.stderr[-6000:]
 
 
 def paper_fmus(unzipped) -> list[str]:
@@ -169,16 +191,6 @@ def test_exit_is_clean_in_every_way_a_host_leaves(host, unzipped, case, tmp_path
     for _ in range(5):
         done = run_host(host, args, minimal_environment(tmp_path))
         assert done.returncode == 0 and ": ok" in done.stdout, done.stderr[-4000:]
-
-
-@pytest.mark.skipif(VALGRIND is None, reason="valgrind is not installed")
-def test_valgrind_with_two_copies_reloaded_and_left_alive(python_fmus_under_valgrind):
-    """The host of that run had two libraries of ARCController, loaded twice each and
-    left alive the second time, beside the other pythonfmu FMUs."""
-    done = python_fmus_under_valgrind
-    assert f"{len(PYTHON_FMUS) + 1} FMU(s), 2 instance(s) each, 100 steps, 2 cycle(s)" \
-        in done.stdout, done.stdout
-    assert invalid_accesses(done.stderr) == [], done.stderr[-6000:]
 
 
 # -- another machine: what is missing is named, with the variable to set --
