@@ -159,12 +159,13 @@ def test_links_in_the_docs_stay_in_the_repository():
 
 def test_readme_says_what_the_bluerov2_example_gives(paper_ssd, tmp_path):
     shutil.copy(ROOT / "systems" / "bluerov2.ssv", paper_ssd.parent / "bluerov2.ssv")
-    done = auv_fmi("run", str(paper_ssd), "--parameters", str(paper_ssd.parent /
-                   "bluerov2.ssv"), "--out", "o", cwd=tmp_path)
+    done = auv_fmi("run", str(paper_ssd.with_name("paper_native.ssd")), "--parameters",
+                   str(paper_ssd.parent / "bluerov2.ssv"), "--out", "o", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     printed = re.search(r"max (\d+\.\d+) m, RMS (\d+\.\d+) m", done.stdout).group(0)
     readme = " ".join((ROOT / "README.md").read_text().split())
-    assert "--parameters systems/bluerov2.ssv` (the plant" in readme
+    assert "`auv-fmi run systems/paper_native.ssd --parameters systems/bluerov2.ssv` (the " \
+        "plant" in readme
     assert f"it printed `{printed}`" in readme
 
 
