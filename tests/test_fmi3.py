@@ -225,19 +225,28 @@ def paper_fmi3(paper_ssd):
 
 def test_the_paper_system_with_the_fmi3_plant_equals_the_fmi2_one(paper_ssd, paper_fmi3,
                                                                    capsys):
-    # 100 s (approach and 40 s of tracking) step by step: the same model code in both
-    ours = simulate(paper_fmi3, stop_time=100.0)
-    reference = simulate(paper_ssd, stop_time=100.0)
+    """The same model code in both, step by step, bit for bit (docs/master.md): 100 s
+    (approach and 40 s of tracking) with the C controller and reference (the FMI 3.0 plant
+    against the FMI 2.0 C plant, in the C loop), and 20 s of paper_fmi3.ssd itself
+    against paper.ssd (the pythonfmu plant, the pythonfmu controller and reference)."""
+    native = paper_ssd.with_name("paper_native.ssd")
+    native3 = paper_ssd.with_name("paper_native_fmi3_plant.ssd")
+    native3.write_text(native.read_text().replace("AUVPlantC.fmu", "AUVPlantC3.fmu"))
+    ours, reference = simulate(native3, stop_time=100.0), simulate(native, stop_time=100.0)
     difference = max(np.abs(ours[f"plant.{n}"] - reference[f"plant.{n}"]).max()
                      for n in ("x", "y", "z"))
     window = (60.0, 100.0)
     m3, m2 = tracking_metrics(ours, window), tracking_metrics(reference, window)
     with capsys.disabled():
-        print(f"\npaper_fmi3.ssd: max {m3['horizontal_max']:.6f} m, RMS "
-              f"{m3['horizontal_rms']:.6f} m, depth {m3['depth_max']:.6f} m; paper.ssd: max "
-              f"{m2['horizontal_max']:.6f} m, RMS {m2['horizontal_rms']:.6f} m, depth "
-              f"{m2['depth_max']:.6f} m; max position difference {difference:.3e} m")
-    assert len(ours.time) == 10001 and difference == 0.0  # bit for bit (docs/master.md)
+        print(f"\nthe FMI 3.0 plant: max {m3['horizontal_max']:.6f} m, RMS "
+              f"{m3['horizontal_rms']:.6f} m, depth {m3['depth_max']:.6f} m; the FMI 2.0 "
+              f"one: max {m2['horizontal_max']:.6f} m, RMS {m2['horizontal_rms']:.6f} m, "
+              f"depth {m2['depth_max']:.6f} m; max position difference {difference:.3e} m")
+    assert len(ours.time) == 10001 and difference == 0.0
+    assert ours.table.tobytes() == reference.table.tobytes()
+    short3, short2 = simulate(paper_fmi3, stop_time=20.0), simulate(paper_ssd, stop_time=20.0)
+    assert len(short3.time) == 2001
+    assert short3.table.tobytes() == short2.table.tobytes()
 
 
 def test_fmi3_state_is_saved_and_restored(paper_fmi3):

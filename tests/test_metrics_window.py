@@ -86,6 +86,7 @@ def test_a_short_run_reports_over_its_second_half(paper_ssd, tmp_path):
 
 
 def test_a_short_sweep_names_its_window(paper_ssd, tmp_path):
+    paper_ssd = paper_ssd.with_name("paper_native.ssd")  # the window, not the FMUs
     done = auv_fmi("sweep", str(paper_ssd), "--samples", "2", "--vary",
                    "plant.m_u=-10%:+10%", "--stop-time", "30", "--workers", "1",
                    "--out", "s", cwd=tmp_path)

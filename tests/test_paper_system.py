@@ -19,8 +19,8 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def test_gauss_seidel_equals_the_in_process_loop_at_every_step(paper_ssd):
-    """100 s: the approach, the soft switch and 40 s of tracking (the 300 s figures are
-    checked on the in-process loop by tests/test_closed_loop.py)."""
+    """100 s: the approach, the soft switch and 40 s of tracking (the 300 s figures:
+    tests/test_closed_loop.py, on the C twins)."""
     cosim = simulate(paper_ssd, stop_time=100.0)
     assert cosim.info["order"] == ["controller", "reference", "plant"]
     truth = in_process(Scenario(stop_time=100.0))

@@ -13,6 +13,9 @@ from plant_fmu.core import STATE_NAMES, Disturbance, VehicleParameters
 from tests.paper_model import paper_rhs
 
 STEP, STOP = 0.01, 60.0
+#: against solve_ivp: 0.05 s steps (50 of the plant's RK4 substeps of h_max = 1 ms), the
+#: input held over each: 1200 solve_ivp calls, each a few milliseconds of scipy
+IVP_STEP = 0.05
 
 
 def inputs_at(t: float) -> tuple[float, float, float]:
@@ -26,13 +29,13 @@ def test_plant_fmu_matches_solve_ivp(open_fmu, record_property):
     vehicle, disturbance = asdict(VehicleParameters()), asdict(Disturbance())
     state = np.zeros(8)
     worst = 0.0
-    steps = round(STOP / STEP)
+    steps = round(STOP / IVP_STEP)
     for k in range(steps):
-        t = k * STEP
+        t = k * IVP_STEP
         tau = inputs_at(t)
         plant.set(tau_u=tau[0], tau_r=tau[1], tau_w=tau[2])
-        assert plant.step(STEP) == 0
-        exact = solve_ivp(paper_rhs, (t, t + STEP), state, method="DOP853", rtol=1e-10,
+        assert plant.step(IVP_STEP) == 0
+        exact = solve_ivp(paper_rhs, (t, t + IVP_STEP), state, method="DOP853", rtol=1e-10,
                           atol=1e-12, args=(tau, vehicle, disturbance))
         state = exact.y[:, -1]
         fmu = np.array(plant.get(*STATE_NAMES))

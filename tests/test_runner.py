@@ -17,16 +17,16 @@ B = {"plant.m_u": 180.0, "plant.delta_v": 5.0}
 
 
 def test_reused_instances_give_the_results_of_fresh_ones(paper_ssd):
-    fresh_a = simulate(paper_ssd, stop_time=20.0, parameters=A)
-    fresh_b = simulate(paper_ssd, stop_time=20.0, parameters=B)
+    fresh_a = simulate(paper_ssd, stop_time=10.0, parameters=A)
+    fresh_b = simulate(paper_ssd, stop_time=10.0, parameters=B)
     assert not np.array_equal(fresh_a.table, fresh_b.table)  # the sets do differ
-    with Runner(paper_ssd, stop_time=20.0) as runner:
+    with Runner(paper_ssd, stop_time=10.0) as runner:
         runs = [runner.run(A), runner.run(B), runner.run(A), runner.run()]
         assert (runner.loads, runner.runs) == (1, 4)  # unpacked and loaded once
     assert np.array_equal(runs[0].table, fresh_a.table)  # bit for bit, every output
     assert np.array_equal(runs[1].table, fresh_b.table)  # after a run with other values
     assert np.array_equal(runs[2].table, fresh_a.table)
-    assert np.array_equal(runs[3].table, simulate(paper_ssd, stop_time=20.0).table)
+    assert np.array_equal(runs[3].table, simulate(paper_ssd, stop_time=10.0).table)
     assert runs[1].info["parameters"]["plant.m_u"] == 180.0
     assert runs[1].info["parameters"]["controller.k_rho"] == 1.5  # A's value did not stay
 

@@ -8,7 +8,7 @@ import zipfile
 
 import pytest
 
-from auv_fmi.build import COMMON, FmuSpec, build_all
+from auv_fmi.build import COMMON, FMUS, FmuSpec, build_all
 from tests.fmu_tools import Instance
 
 FAULTY_SLAVE = '''
@@ -62,7 +62,7 @@ def test_unexpected_exception_becomes_error_not_fatal(faulty_fmu):
 
 
 def test_without_bridge_an_invalid_parameter_shows_as_discard(tmp_path):
-    fmu = build_all(tmp_path, status_bridge=False)[0]
+    fmu = build_all(tmp_path, FMUS[:1], status_bridge=False)[0]  # the plant alone
     with zipfile.ZipFile(fmu) as archive:
         assert "binaries/linux64/pythonfmu-export.so" not in archive.namelist()
     plant = Instance(fmu, "plain")
