@@ -338,14 +338,55 @@ def build_fmi1_fmu(identifier: str, source: Path, out: Path,
         return zip_fmu(unzipped, out / f"{name or identifier}.fmu")
 
 
+#: the project's packages: every file of them is an input of the full build (more than
+#: the FMUs need, so that no input can be missed)
+SOURCE_PACKAGES = ("auv_fmi", "controller_fmu", "current_fmu", "fmu_common", "lospid_fmu",
+                   "master", "navigation_fmu", "plant_fmu", "reference_fmu", "sensors_fmu",
+                   "thruster_fmu")
+#: the file in which a full build records the digest of its inputs (:func:`source_digest`)
+DIGEST = ".build-digest"
+
+
+def source_digest(root: Path = ROOT, status_bridge: bool = True) -> str:
+    """A hash of what a full build of the project's FMUs depends on: the name and bytes
+    of every file of :data:`SOURCE_PACKAGES` under ``root``, the Python and pythonfmu
+    versions, whether a C toolchain is present, and the status bridge setting."""
+    import pythonfmu
+
+    digest = hashlib.sha256()
+    for package in SOURCE_PACKAGES:
+        for path in sorted((root / package).rglob("*")):
+            if path.is_file() and "__pycache__" not in path.parts:
+                digest.update(f"{path.relative_to(root)}\0".encode())
+                digest.update(path.read_bytes())
+    digest.update(f"{sys.version}|{pythonfmu.__version__}|{bool(have_c_toolchain())}|"
+                  f"{status_bridge}".encode())
+    return digest.hexdigest()
+
+
+def is_current(out: Path) -> bool:
+    """True if ``out`` holds a full build (:func:`build_all` with its defaults) of the
+    current sources: its recorded digest is :func:`source_digest`, and every FMU is
+    there."""
+    recorded = out / DIGEST
+    if not recorded.is_file() or recorded.read_text().strip() != source_digest():
+        return False
+    names = [spec.identifier for spec in FMUS] + (list(C_FMUS) if have_c_toolchain() else [])
+    return all((out / f"{name}.fmu").is_file() for name in names)
+
+
 def build_all(out: Path, specs: tuple[FmuSpec, ...] = FMUS, status_bridge: bool = True,
               c_fmus: dict[str, Path] | None = None) -> list[Path]:
     """Build every FMU in ``specs`` into ``out``, with the status bridge where it can be
     compiled (unless ``status_bridge`` is False), and the C FMUs (default: all of
     C_FMUS when ``specs`` is the project's own list) where a C toolchain is present;
     return their paths. Each FMU gets its ``<modelName>_OspModelDescription.xml``
-    beside it (auv_fmi.osp_groups)."""
+    beside it (auv_fmi.osp_groups). A full build (the defaults) records the digest of
+    its inputs in ``out/.build-digest`` (:func:`is_current`)."""
     built = []
+    full = specs is FMUS and c_fmus is None
+    digest = source_digest(status_bridge=status_bridge) if full else None
+    (out / DIGEST).unlink(missing_ok=True)
     if c_fmus is None:
         c_fmus = C_FMUS if specs is FMUS else {}
     with tempfile.TemporaryDirectory(prefix="auv_fmi_build_") as workdir:
@@ -366,4 +407,6 @@ def build_all(out: Path, specs: tuple[FmuSpec, ...] = FMUS, status_bridge: bool 
             built.append(build_c_fmu(identifier, source, out))
     for fmu in built:  # the variable groups, for the Open Simulation Platform
         osp_groups.describe(fmu)
+    if digest is not None:
+        (out / DIGEST).write_text(digest + "\n")
     return built

@@ -17,10 +17,16 @@ DATA = Path(__file__).parent / "data"
 
 @pytest.fixture(scope="session")
 def fmu_dir(tmp_path_factory) -> Path:
-    """A folder with every FMU that ``auv-fmi build`` makes, built from this checkout: once
-    per test session, also when pytest-xdist runs it in several processes (the first
-    builds under a lock in the session's shared temporary folder, the others wait for it
-    and use the same FMUs, which no test modifies)."""
+    """A folder with every FMU that ``auv-fmi build`` makes, from this checkout: its
+    ``fmus/`` when a full build made it from the current sources (``make test`` builds
+    it first; auv_fmi.build.is_current), else built once per test session, also when
+    pytest-xdist runs it in several processes (the first builds under a lock in the
+    session's shared temporary folder, the others wait for it and use the same FMUs).
+    No test modifies them."""
+    from auv_fmi.build import is_current
+
+    if is_current(ROOT / "fmus"):
+        return ROOT / "fmus"
     if not os.environ.get("PYTEST_XDIST_WORKER"):  # one process (also without xdist)
         out = tmp_path_factory.mktemp("fmus")
         build_all(out)
