@@ -29,8 +29,9 @@ def same(a: float, b: float) -> bool:
 
 def test_a_sweep_gives_what_auv_fmi_run_gives_one_by_one(paper_ssd, tmp_path):
     """On the native system (the sweep's plumbing is what is checked, at a tenth of the
-    pythonfmu system's cost; test_systems_are_compared_on_the_same_parameter_sets sweeps
-    the pythonfmu one)."""
+    pythonfmu system's cost; pythonfmu systems are swept by
+    test_systems_are_compared_on_the_same_parameter_sets, LOS + PID, and
+    test_an_interrupted_sweep_keeps_the_runs_it_finished, the paper's)."""
     paper_ssd = paper_ssd.with_name("paper_native.ssd")
     done = auv_fmi("sweep", str(paper_ssd), "--samples", "3", *VARY, "--seed", "11",
                    "--stop-time", "70", "--workers", "2", "--out", "sweep", cwd=tmp_path)
@@ -59,6 +60,9 @@ def test_a_sweep_gives_what_auv_fmi_run_gives_one_by_one(paper_ssd, tmp_path):
 
 
 def test_systems_are_compared_on_the_same_parameter_sets(paper_ssd, tmp_path):
+    """The native ARC system (what is checked is the comparison) against LOS + PID, a
+    pythonfmu system (no C twin)."""
+    paper_ssd = paper_ssd.with_name("paper_native.ssd")
     lospid = paper_ssd.with_name("paper_lospid.ssd")
     lospid.write_text((Path(__file__).parents[1] / "systems" / "paper_lospid.ssd").read_text())
     done = auv_fmi("sweep", "--system", str(paper_ssd), "--system", str(lospid),
@@ -67,7 +71,8 @@ def test_systems_are_compared_on_the_same_parameter_sets(paper_ssd, tmp_path):
     assert done.returncode == 0, done.stderr
     rows = read_runs(tmp_path / "compare" / "runs.csv")
     assert [(Path(r["system"]).name, r["run"]) for r in rows] == [
-        ("paper.ssd", 0), ("paper.ssd", 1), ("paper_lospid.ssd", 0), ("paper_lospid.ssd", 1)]
+        ("paper_native.ssd", 0), ("paper_native.ssd", 1), ("paper_lospid.ssd", 0),
+        ("paper_lospid.ssd", 1)]
     assert [r["plant.m_u"] for r in rows[:2]] == [r["plant.m_u"] for r in rows[2:]]
     assert "error_sigma_u" in rows[0] and "error_sigma_u" not in rows[2]  # LOS+PID: none
     tables = (tmp_path / "compare" / "summary.md").read_text()
