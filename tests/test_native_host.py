@@ -175,6 +175,7 @@ def paper_fmus(unzipped) -> list[str]:
 @pytest.mark.parametrize("case", ["exit without freeing", "three FMUs", "same FMU twice",
                                   "two copies of one FMU", "unload and load again"])
 def test_exit_is_clean_in_every_way_a_host_leaves(host, unzipped, case, tmp_path):
+    """Five times each, 100 steps per instance (the exit is what is checked)."""
     controller = fmu_args(unzipped["ARCController"])
     if case == "exit without freeing":
         args = ["--no-free", *paper_fmus(unzipped)]
@@ -187,9 +188,9 @@ def test_exit_is_clean_in_every_way_a_host_leaves(host, unzipped, case, tmp_path
         shutil.copytree(unzipped["ARCController"], copy)
         args = [*controller, *fmu_args(copy)]
     else:
-        args = ["--cycles", "3", "--steps", "200", *paper_fmus(unzipped)]
+        args = ["--cycles", "3", *paper_fmus(unzipped)]
     for _ in range(5):
-        done = run_host(host, args, minimal_environment(tmp_path))
+        done = run_host(host, [*PYTHON_STEPS, *args], minimal_environment(tmp_path))
         assert done.returncode == 0 and ": ok" in done.stdout, done.stderr[-4000:]
 
 
