@@ -1,5 +1,5 @@
 """Results rows written to CSV by a child process, so that the run's process does not
-spend its time turning floats into text (master.csv_text: about 0.05 us a value, but a
+spend its time turning floats into text (master.csv_text: about 0.1 us a value, but a
 300 s run of a system with 40 outputs has 1.2 million of them).
 
 The parent (:class:`CsvStream`) sends blocks of float64 rows through a pipe; the child

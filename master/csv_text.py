@@ -20,10 +20,12 @@ _NUMPY = orjson.OPT_SERIALIZE_NUMPY
 
 
 def cell(value: float | int) -> str:
-    """One number: a float as described above, an integer as repr() writes it."""
-    if isinstance(value, float) and math.isfinite(value):
-        return orjson.dumps(value).decode()
-    return repr(float(value)) if isinstance(value, float) else repr(value)
+    """One number: a float (numpy's too) as described above, an integer as repr() writes
+    it."""
+    if isinstance(value, (float, np.floating)):
+        value = float(value)
+        return orjson.dumps(value).decode() if math.isfinite(value) else repr(value)
+    return repr(int(value))
 
 
 def line(values: list) -> str:

@@ -70,8 +70,10 @@ class Slave3(Slave):
                                   + (f"; the FMU said: {messages}" if messages else ""),
                                   self.name) from None
         self.instantiated = True
-        self._flags = (fmi3Boolean(), fmi3Boolean(), fmi3Boolean(), fmi3Float64())
-        self._refs = [byref(flag) for flag in self._flags]
+        #: fmi3DoStep's eventHandlingNeeded, terminateSimulation, earlyReturn and
+        #: lastSuccessfulTime (master.hotloop passes them to the C loop's calls too)
+        self.flags = (fmi3Boolean(), fmi3Boolean(), fmi3Boolean(), fmi3Float64())
+        self._refs = [byref(flag) for flag in self.flags]
 
     def setup_experiment(self, start: float, stop: float) -> None:
         self._experiment = (start, stop)  # FMI 3.0 takes them on entering initialisation
@@ -95,7 +97,7 @@ class Slave3(Slave):
         call in C with the same flags): the time reached if the FMU ended the
         simulation, None if it simply stepped; an error if it asked for what the master
         does not support."""
-        event, terminate, early, reached = (flag.value for flag in self._flags)
+        event, terminate, early, reached = (flag.value for flag in self.flags)
         if terminate:
             return reached_time(reached, t, h)
         if early or event:

@@ -184,7 +184,7 @@ class HotLoop:
             every, value = ratio.get(name, (1, s.step))
             variable = slave.description.coSimulation.canHandleVariableCommunicationStepSize
             fmi3 = slave.version == "3.0"
-            flags = [ctypes.addressof(flag) for flag in slave._flags] if fmi3 else [None] * 4
+            flags = [ctypes.addressof(flag) for flag in slave.flags] if fmi3 else [None] * 4
             step = "fmi3DoStep" if fmi3 else "fmi2DoStep"
             components.append(Component(
                 _address(getattr(slave.fmu.dll, step)), _instance(slave),

@@ -161,7 +161,7 @@ class Recorder:
             self._send_if_full()
         elif self._file is not None and n:
             self.flush()
-            self._file.flush()
+            self._file.flush()  # what the text layer holds (the header) goes first
             self._file.buffer.write(rows_text(rows))  # ASCII: the bytes as they are
         if n:
             self.count += n

@@ -151,6 +151,10 @@ def test_rows_lines_and_cells_write_the_same_text():
     finite = table[np.isfinite(table).all(axis=1)]
     assert rows_text(finite) == b"".join(rows_text(row[None, :]) for row in finite)
     assert rows_text(table[:0]) == b""
+    # numpy scalars (an in-process loop's values) as the Python numbers they are
+    assert line([np.float64(0.1), np.float64(math.nan), np.int32(3), 2]) == \
+        f"{cell(0.1)},nan,3,2" == "0.1,nan,3,2"
+    assert line([np.float64(1e-05), np.int64(-4)]) == "0.00001,-4"
 
 
 def test_the_child_writes_the_bytes_of_the_csv_text_module(tmp_path):
