@@ -19,13 +19,16 @@ import orjson
 _NUMPY = orjson.OPT_SERIALIZE_NUMPY
 
 
-def cell(value: float | int) -> str:
-    """One number: a float (numpy's too) as described above, an integer as repr() writes
-    it."""
+def cell(value: object) -> str:
+    """One value: a float (numpy's too) as described above, an integer (numpy's too) in
+    decimal; anything else as repr() writes it (master.recorder writes Strings, Binary
+    and Booleans its own way)."""
     if isinstance(value, (float, np.floating)):
         value = float(value)
         return orjson.dumps(value).decode() if math.isfinite(value) else repr(value)
-    return repr(int(value))
+    if isinstance(value, (int, np.integer)) and not isinstance(value, bool):
+        return str(int(value))
+    return repr(value)
 
 
 def line(values: list) -> str:

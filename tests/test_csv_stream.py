@@ -155,6 +155,8 @@ def test_rows_lines_and_cells_write_the_same_text():
     assert line([np.float64(0.1), np.float64(math.nan), np.int32(3), 2]) == \
         f"{cell(0.1)},nan,3,2" == "0.1,nan,3,2"
     assert line([np.float64(1e-05), np.int64(-4)]) == "0.00001,-4"
+    assert [cell(v) for v in (np.uint64(2**64 - 1), -(2**62), "text", b"\x01", True)] == \
+        ["18446744073709551615", str(-(2**62)), "'text'", "b'\\x01'", "True"]
 
 
 def test_the_child_writes_the_bytes_of_the_csv_text_module(tmp_path):
