@@ -219,8 +219,8 @@ def test_a_vehicle_with_only_its_values_set_tracks_in_co_simulation(name, paper_
     """systems/paper_native.ssd (the C twins of paper.ssd's FMUs, back to back with them
     in tests/test_native_controller.py; Gauss-Seidel, 300 s at 0.01 s) with the vehicle's
     .ssv: plant, scaled disturbance, and on the controller only model and limits. The
-    README's BlueROV2 example runs the same .ssv on paper.ssd itself
-    (tests/test_cli_details.py)."""
+    README's BlueROV2 example is the same command (tests/test_cli_details.py checks the
+    figures it says it printed)."""
     ssv = paper_ssd.parent / f"{name}.ssv"
     done = auv_fmi("run", str(paper_ssd.with_name("paper_native.ssd")), "--parameters",
                    str(ssv), "--out", "o", cwd=tmp_path)
