@@ -6,7 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test bench bench-sweep fmus lint clean third-party
+.PHONY: demo test bench bench-sweep fmus lint clean third-party platform-tools
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -34,12 +34,29 @@ $(THIRD_PARTY)/.fetched: | $(STAMP)
 
 third-party: $(THIRD_PARTY)/.fetched
 
+# Cross-compilers for the C FMUs' other platforms (auv_fmi.build.CROSS_TARGETS,
+# docs/importing.md): make test installs them with apt-get when they are missing and it
+# runs as root; otherwise their tests skip with one line naming the package.
+CROSS_PACKAGES := x86_64-w64-mingw32-gcc:gcc-mingw-w64-x86-64
+platform-tools:
+	@for pair in $(CROSS_PACKAGES); do \
+		tool=$${pair%%:*}; package=$${pair#*:}; \
+		command -v $$tool >/dev/null && continue; \
+		if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+			echo "installing $$package"; \
+			DEBIAN_FRONTEND=noninteractive apt-get install -y -q $$package >/dev/null 2>&1 || \
+			{ apt-get update -q >/dev/null 2>&1 && \
+			  DEBIAN_FRONTEND=noninteractive apt-get install -y -q $$package >/dev/null 2>&1; } || \
+			echo "$$package not installed (apt-get failed): its tests will skip"; \
+		else echo "$$package not installed (not root, or no apt-get): its tests will skip"; fi; \
+	done
+
 # pytest exits 5 when it collected no test; that is a failure here like any non-zero code.
 # -n auto: one pytest-xdist worker per core (TEST_JOBS=0 for one process); worksteal: an
 # idle worker takes tests queued for a busy one (the long ones would otherwise end the run
 # on one core); the 20 slowest tests are listed at the end.
 TEST_JOBS ?= auto
-test: fmus third-party
+test: platform-tools fmus third-party
 	$(BIN)/ruff check .
 	$(BIN)/python -m pytest -n $(TEST_JOBS) --dist worksteal --durations=20
 

@@ -292,9 +292,64 @@ def zip_fmu(unzipped: Path, fmu: Path) -> Path:
     return fmu
 
 
+@dataclass(frozen=True)
+class CrossTarget:
+    """A platform the C FMUs are also built for, with a cross-compiler."""
+
+    fmi2: str  # the FMI 2.0 platform folder
+    fmi3: str  # the FMI 3.0 platform tuple
+    compiler: str
+    package: str  # the Debian package that has the compiler
+    suffix: str
+    flags: tuple[str, ...] = ()
+
+
+#: the other platforms of the C FMUs (docs/importing.md): Windows, for the FMI tools that
+#: run there and do not compile sources themselves
+CROSS_TARGETS = (
+    CrossTarget("win64", "x86_64-windows", "x86_64-w64-mingw32-gcc", "gcc-mingw-w64-x86-64",
+                ".dll", ("-static-libgcc",)),
+)
+_said_missing: set[str] = set()  # compilers whose absence was logged
+
+
+def cross_compile(unzipped: Path, identifier: str) -> list[str]:
+    """Binaries of the C FMU unzipped in ``unzipped`` (its sources/*.c) for each of
+    :data:`CROSS_TARGETS` whose compiler is on the PATH, in its platform folder; a
+    missing compiler is logged once, with its package. Returns the folders written."""
+    version = fmi_version(unzipped)
+    include = Path(fmpy.__file__).parent / "c-code"
+    written = []
+    for target in CROSS_TARGETS:
+        compiler = shutil.which(target.compiler)
+        if compiler is None:
+            if target.compiler not in _said_missing:
+                _said_missing.add(target.compiler)
+                log.warning("no %s (Debian package %s): the C FMUs get no %s binaries",
+                            target.compiler, target.package, target.fmi2)
+            continue
+        folder = target.fmi3 if version.startswith("3") else target.fmi2
+        binaries = unzipped / "binaries" / folder
+        binaries.mkdir(parents=True, exist_ok=True)
+        # FMI 3.0's header exports with a prefix unless told otherwise (as fmpy's CMake
+        # project tells it on Windows)
+        defines = ["-DFMI3_Export=__declspec(dllexport)", "-DFMI3_FUNCTION_PREFIX="] \
+            if version.startswith("3") else []
+        command = [compiler, "-O2", "-shared", f"-I{include}",
+                   f"-I{unzipped / 'sources'}", *defines, *target.flags, "-o",
+                   str(binaries / f"{identifier}{target.suffix}"),
+                   *map(str, sorted((unzipped / "sources").glob("*.c"))), "-lm"]
+        done = subprocess.run(command, capture_output=True, text=True)
+        if done.returncode != 0:
+            raise BuildError(f"cannot compile {identifier} for {folder}:\n{done.stderr}")
+        written.append(folder)
+    return written
+
+
 def build_c_fmu(identifier: str, source: Path, out: Path) -> Path:
     """Compile the C FMU in ``source`` (modelDescription.xml, sources/) into
-    ``out/<identifier>.fmu`` with fmpy's CMake project, linking libm."""
+    ``out/<identifier>.fmu`` with fmpy's CMake project, linking libm, and for the
+    platforms of :data:`CROSS_TARGETS` whose compiler is there (:func:`cross_compile`)."""
     from fmpy.build import build_platform_binary
 
     with tempfile.TemporaryDirectory(prefix=f"auv_fmi_{identifier}_") as workdir:
@@ -309,6 +364,7 @@ def build_c_fmu(identifier: str, source: Path, out: Path) -> Path:
                 "CMAKE_C_STANDARD_LIBRARIES:STRING": "-lm"})
         except Exception as error:
             raise BuildError(f"cannot compile {source}: {error}") from None
+        cross_compile(unzipped, identifier)
         return zip_fmu(unzipped, out / f"{identifier}.fmu")
 
 
@@ -350,7 +406,8 @@ DIGEST = ".build-digest"
 def source_digest(root: Path = ROOT, status_bridge: bool = True) -> str:
     """A hash of what a full build of the project's FMUs depends on: the name and bytes
     of every file of :data:`SOURCE_PACKAGES` under ``root``, the Python and pythonfmu
-    versions, whether a C toolchain is present, and the status bridge setting."""
+    versions, whether a C toolchain and each cross-compiler are present, and the status
+    bridge setting."""
     import pythonfmu
 
     digest = hashlib.sha256()
@@ -359,8 +416,9 @@ def source_digest(root: Path = ROOT, status_bridge: bool = True) -> str:
             if path.is_file() and "__pycache__" not in path.parts:
                 digest.update(f"{path.relative_to(root)}\0".encode())
                 digest.update(path.read_bytes())
+    cross = [bool(shutil.which(target.compiler)) for target in CROSS_TARGETS]
     digest.update(f"{sys.version}|{pythonfmu.__version__}|{bool(have_c_toolchain())}|"
-                  f"{status_bridge}".encode())
+                  f"{cross}|{status_bridge}".encode())
     return digest.hexdigest()
 
 
