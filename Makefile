@@ -34,22 +34,25 @@ $(THIRD_PARTY)/.fetched: | $(STAMP)
 
 third-party: $(THIRD_PARTY)/.fetched
 
-# Cross-compilers for the C FMUs' other platforms (auv_fmi.build.CROSS_TARGETS,
-# docs/importing.md): make test installs them with apt-get when they are missing and it
-# runs as root; otherwise their tests skip with one line naming the package.
-CROSS_PACKAGES := x86_64-w64-mingw32-gcc:gcc-mingw-w64-x86-64
+# Cross-compilers for the C FMUs' other platforms (auv_fmi.build.CROSS_TARGETS) and the
+# emulators their tests step them in (wine64 for win64, qemu-user for aarch64;
+# docs/importing.md): make test installs them with apt-get, in one call, when they are
+# missing and it runs as root; otherwise their tests skip with one line naming the package.
+CROSS_PACKAGES := x86_64-w64-mingw32-gcc:gcc-mingw-w64-x86-64 \
+	/usr/lib/wine/wine64:wine64 aarch64-linux-gnu-gcc:gcc-aarch64-linux-gnu \
+	qemu-aarch64:qemu-user
 platform-tools:
-	@for pair in $(CROSS_PACKAGES); do \
-		tool=$${pair%%:*}; package=$${pair#*:}; \
-		command -v $$tool >/dev/null && continue; \
-		if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
-			echo "installing $$package"; \
-			DEBIAN_FRONTEND=noninteractive apt-get install -y -q $$package >/dev/null 2>&1 || \
-			{ apt-get update -q >/dev/null 2>&1 && \
-			  DEBIAN_FRONTEND=noninteractive apt-get install -y -q $$package >/dev/null 2>&1; } || \
-			echo "$$package not installed (apt-get failed): its tests will skip"; \
-		else echo "$$package not installed (not root, or no apt-get): its tests will skip"; fi; \
-	done
+	@missing=; for pair in $(CROSS_PACKAGES); do \
+		command -v $${pair%%:*} >/dev/null || missing="$$missing $${pair#*:}"; \
+	done; \
+	[ -z "$$missing" ] && exit 0; \
+	if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+		echo "installing$$missing"; \
+		DEBIAN_FRONTEND=noninteractive apt-get install -y -q $$missing >/dev/null 2>&1 || \
+		{ apt-get update -q >/dev/null 2>&1 && \
+		  DEBIAN_FRONTEND=noninteractive apt-get install -y -q $$missing >/dev/null 2>&1; } || \
+		echo "$$missing not installed (apt-get failed): their tests will skip"; \
+	else echo "$$missing not installed (not root, or no apt-get): their tests will skip"; fi
 
 # pytest exits 5 when it collected no test; that is a failure here like any non-zero code.
 # -n auto: one pytest-xdist worker per core (TEST_JOBS=0 for one process); worksteal: an

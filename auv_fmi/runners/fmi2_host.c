@@ -3,9 +3,13 @@
  * Compliance Checker, OMSimulator or ecos. auv_fmi.runners.native compiles and runs it
  * (`auv-fmi check-native`, tests/test_native_host.py).
  *
- *   fmi2_host [--steps N] [--step H] [--instances K] [--cycles C] [--no-free]
+ *   fmi2_host [--steps N] [--step H] [--instances K] [--cycles C] [--no-free] [--print]
  *             --fmu DIR IDENTIFIER GUID [--in VR=VALUE,...] [--out VR,...]
  *             [--fmu ...]
+ *
+ * Built for Linux (dlopen of binaries/linux64/IDENTIFIER.so) or, with mingw-w64, for
+ * win64 (LoadLibrary of binaries/win64/IDENTIFIER.dll; run under wine64 or on Windows).
+ * --print writes each FMU's outputs of its first instance after the last step (%.17g).
  *
  * DIR is an unzipped FMU. Each cycle loads every FMU's binaries/linux64/IDENTIFIER.so
  * with dlopen, instantiates K instances of each, sets up, initialises (inputs set in
@@ -17,7 +21,16 @@
  * arguments.
  */
 #define _GNU_SOURCE
+#ifdef _WIN32 /* the same host for win64 (mingw-w64), run under wine or on Windows */
+#include <windows.h>
+#define strtok_r strtok_s
+#define PLATFORM "win64"
+#define SUFFIX ".dll"
+#else
 #include <dlfcn.h>
+#define PLATFORM "linux64"
+#define SUFFIX ".so"
+#endif
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -33,7 +46,7 @@
 typedef struct {
     const char *dir, *identifier, *guid;
     fmi2ValueReference in[MAX_VARS], out[MAX_VARS];
-    fmi2Real in_values[MAX_VARS];
+    fmi2Real in_values[MAX_VARS], last[MAX_VARS];
     size_t n_in, n_out;
     void *library;
     fmi2Component instances[MAX_INSTANCES];
@@ -87,14 +100,25 @@ static int parse_list(char *text, fmi2ValueReference *vrs, fmi2Real *values, siz
 static int load(fmu_t *fmu)
 {
     char path[4096];
-    snprintf(path, sizeof(path), "%s/binaries/linux64/%s.so", fmu->dir, fmu->identifier);
+    snprintf(path, sizeof(path), "%s/binaries/" PLATFORM "/%s" SUFFIX, fmu->dir,
+             fmu->identifier);
+#ifdef _WIN32
+    fmu->library = (void *)LoadLibraryA(path);
+    if (fmu->library == NULL) {
+        fprintf(stderr, "fmi2_host: cannot load %s: error %lu\n", path, GetLastError());
+        return 0;
+    }
+#define SYMBOL(name) (void *)GetProcAddress((HMODULE)fmu->library, name)
+#else
     fmu->library = dlopen(path, RTLD_NOW | RTLD_LOCAL);
     if (fmu->library == NULL) {
         fprintf(stderr, "fmi2_host: cannot load %s: %s\n", path, dlerror());
         return 0;
     }
+#define SYMBOL(name) dlsym(fmu->library, name)
+#endif
 #define GET(name) \
-    if ((*(void **)&fmu->name = dlsym(fmu->library, "fmi2" #name)) == NULL) { \
+    if ((*(void **)&fmu->name = SYMBOL("fmi2" #name)) == NULL) { \
         fprintf(stderr, "fmi2_host: %s has no fmi2" #name "\n", path); \
         return 0; \
     }
@@ -130,6 +154,16 @@ static int start(fmu_t *fmu, int instances)
     return 1;
 }
 
+/* the outputs of each FMU's first instance after its last step (--print) */
+static void print_outputs(const fmu_t *fmu)
+{
+    size_t i;
+    printf("fmi2_host: %s outputs:", fmu->identifier);
+    for (i = 0; i < fmu->n_out; i++)
+        printf(" %u=%.17g", (unsigned)fmu->out[i], fmu->last[i]);
+    printf("\n");
+}
+
 static int step(fmu_t *fmu, int instances, double t, double h)
 {
     fmi2Real values[MAX_VARS];
@@ -141,6 +175,7 @@ static int step(fmu_t *fmu, int instances, double t, double h)
             !check(fmu->DoStep(c, t, h, fmi2True), "fmi2DoStep", fmu, k) ||
             !check(fmu->GetReal(c, fmu->out, fmu->n_out, values), "fmi2GetReal", fmu, k))
             return 0;
+        if (k == 0) memcpy(fmu->last, values, fmu->n_out * sizeof(fmi2Real));
         for (i = 0; i < fmu->n_out; i++) {
             if (!isfinite(values[i])) {
                 fprintf(stderr, "fmi2_host: %s instance %d: output vr %u = %g at t = %g\n",
@@ -159,10 +194,17 @@ static int stop(fmu_t *fmu, int instances)
         ok = check(fmu->Terminate(fmu->instances[k]), "fmi2Terminate", fmu, k) && ok;
         fmu->FreeInstance(fmu->instances[k]);
     }
+#ifdef _WIN32
+    if (!FreeLibrary((HMODULE)fmu->library)) {
+        fprintf(stderr, "fmi2_host: FreeLibrary of %s failed\n", fmu->identifier);
+        ok = 0;
+    }
+#else
     if (dlclose(fmu->library) != 0) {
         fprintf(stderr, "fmi2_host: dlclose of %s failed: %s\n", fmu->identifier, dlerror());
         ok = 0;
     }
+#endif
     return ok;
 }
 
@@ -172,7 +214,7 @@ int main(int argc, char **argv)
     size_t n_fmus = 0, f;
     long steps = 1000, s;
     double h = 0.01;
-    int instances = 2, cycles = 1, no_free = 0, cycle, i;
+    int instances = 2, cycles = 1, no_free = 0, print = 0, cycle, i;
 
     for (i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--steps") == 0 && i + 1 < argc) steps = strtol(argv[++i], NULL, 10);
@@ -180,6 +222,7 @@ int main(int argc, char **argv)
         else if (strcmp(argv[i], "--instances") == 0 && i + 1 < argc) instances = atoi(argv[++i]);
         else if (strcmp(argv[i], "--cycles") == 0 && i + 1 < argc) cycles = atoi(argv[++i]);
         else if (strcmp(argv[i], "--no-free") == 0) no_free = 1;
+        else if (strcmp(argv[i], "--print") == 0) print = 1;
         else if (strcmp(argv[i], "--fmu") == 0 && i + 3 < argc) {
             if (n_fmus == MAX_FMUS) {
                 fprintf(stderr, "fmi2_host: at most %d FMUs\n", MAX_FMUS);
@@ -206,6 +249,8 @@ int main(int argc, char **argv)
         for (s = 0; s < steps; s++)
             for (f = 0; f < n_fmus; f++)
                 if (!step(&fmus[f], instances, s * h, h)) return 1;
+        if (print && cycle == cycles - 1)
+            for (f = 0; f < n_fmus; f++) print_outputs(&fmus[f]);
         if (no_free && cycle == cycles - 1) break;
         for (f = 0; f < n_fmus; f++)
             if (!stop(&fmus[f], instances)) return 1;
@@ -216,6 +261,7 @@ int main(int argc, char **argv)
 
 usage:
     fprintf(stderr, "usage: fmi2_host [--steps N] [--step H] [--instances K] [--cycles C] "
-            "[--no-free] --fmu DIR IDENTIFIER GUID [--in VR=VALUE,...] [--out VR,...] ...\n");
+            "[--no-free] [--print] --fmu DIR IDENTIFIER GUID [--in VR=VALUE,...] "
+            "[--out VR,...] ...\n");
     return 2;
 }

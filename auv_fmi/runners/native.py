@@ -26,20 +26,48 @@ class NativeHostError(RuntimeError):
     """The native host cannot be built or the FMU cannot be prepared for it."""
 
 
-def compile_host(target: Path) -> Path:
-    """Compile the host against the FMI 2.0 headers that fmpy ships."""
+#: the win64 host's cross-compiler and its Debian package
+WIN64_COMPILER, WIN64_PACKAGE = "x86_64-w64-mingw32-gcc", "gcc-mingw-w64-x86-64"
+
+
+def compile_host(target: Path, win64: bool = False) -> Path:
+    """Compile the host against the FMI 2.0 headers that fmpy ships: for this machine,
+    or with ``win64`` for Windows x86_64 (mingw-w64; ``target`` gets no suffix added),
+    to run under wine64 (:func:`wine_command`)."""
     import fmpy
 
-    compiler = shutil.which("cc") or shutil.which("gcc")
-    if compiler is None:
-        raise NativeHostError("no C compiler (cc or gcc) on PATH to build the native host")
+    if win64:
+        compiler = shutil.which(WIN64_COMPILER)
+        if compiler is None:
+            raise NativeHostError(f"no {WIN64_COMPILER} (Debian package {WIN64_PACKAGE}) "
+                                  "to build the win64 host")
+        libraries = ["-static-libgcc", "-lm"]
+    else:
+        compiler = shutil.which("cc") or shutil.which("gcc")
+        if compiler is None:
+            raise NativeHostError("no C compiler (cc or gcc) on PATH to build the native host")
+        libraries = ["-ldl", "-lm"]
     include = Path(fmpy.__file__).parent / "c-code"
     done = subprocess.run([compiler, "-O1", "-g", "-Wall", "-Werror", f"-I{include}", "-o",
-                           str(target), str(SOURCE), "-ldl", "-lm"],
+                           str(target), str(SOURCE), *libraries],
                           capture_output=True, text=True)
     if done.returncode != 0:
         raise NativeHostError(f"cannot compile {SOURCE}:\n{done.stderr}")
     return target
+
+
+def wine_command() -> list[str] | None:
+    """How to start a win64 program here: wine64 (Debian package wine64; its binary is
+    /usr/lib/wine/wine64 when not on the PATH), else None."""
+    for candidate in (shutil.which("wine64"), "/usr/lib/wine/wine64", shutil.which("wine")):
+        if candidate and Path(candidate).is_file():
+            return [candidate]
+    return None
+
+
+def wine_path(path: Path) -> str:
+    """``path`` as a win64 program under wine sees it (drive Z: is the root)."""
+    return "Z:" + str(path.resolve())
 
 
 def fmu_args(folder: Path, inputs: dict[str, float] | None = None) -> list[str]:
