@@ -31,8 +31,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import fmpy
+from fmpy import read_model_description
 
 from auv_fmi import osp_groups
+from auv_fmi.fmi3_edition import write_edition
 from auv_fmi.units import add_units
 
 log = logging.getLogger(__name__)
@@ -86,7 +88,7 @@ STATE_OPTIONS = ("--handle-state", "--serialize-state")
 #: FMUs written in C against the FMI headers that fmpy ships: folder with
 #: modelDescription.xml and sources/ (FMI 3.0: with sources/buildDescription.xml),
 #: compiled with fmpy.build.build_platform_binary when a compiler is present.
-C_FMUS = {"AUVPlantC": ROOT / "plant_fmu" / "c", "AUVPlantC3": ROOT / "plant_fmu" / "c3",
+C_FMUS = {"AUVPlantC": ROOT / "plant_fmu" / "c",
           "ARCControllerC": ROOT / "controller_fmu" / "c",
           "HelixReferenceC": ROOT / "reference_fmu" / "c",
           # the realistic loop's C twins (docs/realism.md, docs/native.md)
@@ -94,13 +96,18 @@ C_FMUS = {"AUVPlantC": ROOT / "plant_fmu" / "c", "AUVPlantC3": ROOT / "plant_fmu
           "ThrustersC": ROOT / "thruster_fmu" / "c",
           "OceanCurrentC": ROOT / "current_fmu" / "c",
           "NavigationFilterC": ROOT / "navigation_fmu" / "c"}
+#: the FMI 3.0 edition of each (auv_fmi.fmi3_edition): identifier -> the FMI 2.0 one,
+#: whose folder C_FMUS gives for both
+FMI3_EDITIONS = {f"{name}3": name for name in C_FMUS}
+C_FMUS |= {edition: C_FMUS[name] for edition, name in FMI3_EDITIONS.items()}
 
 #: Headers shared by several C FMUs, copied into sources/ before building (and shipped
 #: there, as the sources of the FMU).
 C_SHARED = (ROOT / "plant_fmu" / "c" / "sources" / "auvplant_model.h",
             ROOT / "thruster_fmu" / "c" / "sources" / "thrusters_model.h",
             COMMON / "fmi2_unsupported.h", COMMON / "fmi3_unsupported.h",
-            COMMON / "fmi2_cosim.h", COMMON / "pyrepr.h", COMMON / "noise.h",
+            COMMON / "fmi2_cosim.h", COMMON / "fmi3_cosim.h", COMMON / "pyrepr.h",
+            COMMON / "noise.h",
             COMMON / "checks.h")
 
 
@@ -109,6 +116,11 @@ def fmi_version(source: Path) -> str:
     from lxml import etree
 
     return etree.parse(str(source / "modelDescription.xml")).getroot().get("fmiVersion")
+
+
+def c_fmu_version(identifier: str) -> str:
+    """The fmiVersion of the C FMU ``identifier`` of :data:`C_FMUS`."""
+    return "3.0" if identifier in FMI3_EDITIONS else fmi_version(C_FMUS[identifier])
 
 
 class BuildError(RuntimeError):
@@ -302,23 +314,35 @@ class CrossTarget:
     package: str  # the Debian package that has the compiler
     suffix: str
     flags: tuple[str, ...] = ()
+    fmi3_defines: tuple[str, ...] = ()  # for FMI 3.0's fmi3Functions.h
 
 
 #: the other platforms of the C FMUs (docs/importing.md): Windows, for the FMI tools that
-#: run there and do not compile sources themselves
+#: run there and do not compile sources themselves; ARM Linux, for a vehicle's computer.
+#: FMI 2.0 names x86 platforms only; for any other it says to use FMI 3.0's platform
+#: tuples (FMI 2.0.4, section 2.3), hence binaries/aarch64-linux in both editions.
 CROSS_TARGETS = (
     CrossTarget("win64", "x86_64-windows", "x86_64-w64-mingw32-gcc", "gcc-mingw-w64-x86-64",
-                ".dll", ("-static-libgcc",)),
+                ".dll", ("-static-libgcc",),
+                # FMI 3.0's header exports with a prefix unless told otherwise (as fmpy's
+                # CMake project tells it on Windows)
+                ("-DFMI3_Export=__declspec(dllexport)", "-DFMI3_FUNCTION_PREFIX=")),
+    CrossTarget("aarch64-linux", "aarch64-linux", "aarch64-linux-gnu-gcc",
+                "gcc-aarch64-linux-gnu", ".so", ("-fPIC",)),
 )
 _said_missing: set[str] = set()  # compilers whose absence was logged
 
 
 def cross_compile(unzipped: Path, identifier: str) -> list[str]:
-    """Binaries of the C FMU unzipped in ``unzipped`` (its sources/*.c) for each of
+    """Binaries of the C FMU unzipped in ``unzipped`` (the sources it lists) for each of
     :data:`CROSS_TARGETS` whose compiler is on the PATH, in its platform folder; a
     missing compiler is logged once, with its package. Returns the folders written."""
     version = fmi_version(unzipped)
     include = Path(fmpy.__file__).parent / "c-code"
+    # the files the FMU lists (buildDescription.xml, SourceFiles), as fmpy's CMake
+    # project compiles them
+    listed = read_model_description(str(unzipped), validate=False).buildConfigurations[0]
+    sources = [unzipped / "sources" / name for name in listed.sourceFileSets[0].sourceFiles]
     written = []
     for target in CROSS_TARGETS:
         compiler = shutil.which(target.compiler)
@@ -331,14 +355,11 @@ def cross_compile(unzipped: Path, identifier: str) -> list[str]:
         folder = target.fmi3 if version.startswith("3") else target.fmi2
         binaries = unzipped / "binaries" / folder
         binaries.mkdir(parents=True, exist_ok=True)
-        # FMI 3.0's header exports with a prefix unless told otherwise (as fmpy's CMake
-        # project tells it on Windows)
-        defines = ["-DFMI3_Export=__declspec(dllexport)", "-DFMI3_FUNCTION_PREFIX="] \
-            if version.startswith("3") else []
+        defines = target.fmi3_defines if version.startswith("3") else ()
         command = [compiler, "-O2", "-shared", f"-I{include}",
                    f"-I{unzipped / 'sources'}", *defines, *target.flags, "-o",
                    str(binaries / f"{identifier}{target.suffix}"),
-                   *map(str, sorted((unzipped / "sources").glob("*.c"))), "-lm"]
+                   *map(str, sources), "-lm"]
         done = subprocess.run(command, capture_output=True, text=True)
         if done.returncode != 0:
             raise BuildError(f"cannot compile {identifier} for {folder}:\n{done.stderr}")
@@ -347,14 +368,19 @@ def cross_compile(unzipped: Path, identifier: str) -> list[str]:
 
 
 def build_c_fmu(identifier: str, source: Path, out: Path) -> Path:
-    """Compile the C FMU in ``source`` (modelDescription.xml, sources/) into
-    ``out/<identifier>.fmu`` with fmpy's CMake project, linking libm, and for the
-    platforms of :data:`CROSS_TARGETS` whose compiler is there (:func:`cross_compile`)."""
+    """Compile the C FMU in ``source`` (modelDescription.xml, sources/; for an identifier
+    of :data:`FMI3_EDITIONS`, the FMI 2.0 FMU it is written from) into
+    ``out/<identifier>.fmu`` with fmpy's CMake project, linking libm, and, if it is one
+    of :data:`C_FMUS`, for the platforms of :data:`CROSS_TARGETS` whose compiler is there
+    (:func:`cross_compile`)."""
     from fmpy.build import build_platform_binary
 
     with tempfile.TemporaryDirectory(prefix=f"auv_fmi_{identifier}_") as workdir:
         unzipped = Path(workdir) / "fmu"
-        shutil.copytree(source, unzipped)
+        if identifier in FMI3_EDITIONS:
+            write_edition(source, identifier, unzipped)
+        else:
+            shutil.copytree(source, unzipped)
         for header in _shared_headers(unzipped / "sources"):
             shutil.copy(header, unzipped / "sources" / header.name)
         build = Path(workdir) / "build"
@@ -364,7 +390,8 @@ def build_c_fmu(identifier: str, source: Path, out: Path) -> Path:
                 "CMAKE_C_STANDARD_LIBRARIES:STRING": "-lm"})
         except Exception as error:
             raise BuildError(f"cannot compile {source}: {error}") from None
-        cross_compile(unzipped, identifier)
+        if identifier in C_FMUS:  # the project's own (test FMUs may be Linux only)
+            cross_compile(unzipped, identifier)
         return zip_fmu(unzipped, out / f"{identifier}.fmu")
 
 

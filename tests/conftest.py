@@ -67,7 +67,8 @@ def paper_ssd(fmu_dir, tmp_path_factory) -> Path:
     folder = tmp_path_factory.mktemp("paper")
     (folder / "systems").mkdir()
     shutil.copytree(fmu_dir, folder / "fmus")
-    for name in ("paper.ssd", "paper_cplant.ssd", "paper_native.ssd", "bluerov2.ssv",
+    for name in ("paper.ssd", "paper_cplant.ssd", "paper_native.ssd", "paper_native_fmi3.ssd",
+                 "bluerov2.ssv",
                  "remus100.ssv", "realistic.ssd", "realistic_lospid.ssd",
                  "realistic_native.ssd"):
         shutil.copy(ROOT / "systems" / name, folder / "systems" / name)

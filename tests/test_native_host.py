@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 from fmpy import extract
 
-from auv_fmi.build import C_FMUS, FMUS, PYTHON_HOST_CONFIG, fmi_version, have_c_toolchain
+from auv_fmi.build import C_FMUS, FMUS, PYTHON_HOST_CONFIG, c_fmu_version, have_c_toolchain
 from auv_fmi.runners.native import compile_host, minimal_environment
 from auv_fmi.runners.native import fmu_args as host_args
 from tests.fmu_tools import auv_fmi, once_per_session
@@ -29,8 +29,8 @@ if shutil.which("cc") is None and shutil.which("gcc") is None:
 
 SUPPRESSIONS = Path(__file__).parent / "data" / "valgrind.supp"
 #: every FMI 2.0 FMU that auv-fmi build makes (the host is an FMI 2.0 host)
-NAMES = [spec.identifier for spec in FMUS] + ([name for name, source in C_FMUS.items()
-                                               if fmi_version(source) == "2.0"]
+NAMES = [spec.identifier for spec in FMUS] + ([name for name in C_FMUS
+                                               if c_fmu_version(name) == "2.0"]
                                               if have_c_toolchain() else [])
 PYTHON_FMUS = [spec.identifier for spec in FMUS]
 #: steps per instance where Python runs each step (under valgrind, about 50 times
