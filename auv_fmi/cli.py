@@ -263,8 +263,10 @@ def _pack(args: argparse.Namespace) -> int:
 def _check_native(args: argparse.Namespace) -> int:
     from auv_fmi.runners.native import NativeHostError, check_native
 
+    if args.platform or args.fmu.endswith(".ssd"):
+        return _check_platforms(args)
     try:
-        done = check_native(Path(args.fmu), steps=args.steps, step=args.step)
+        done = check_native(Path(args.fmu), steps=args.steps or 1000, step=args.step)
     except NativeHostError as error:
         return _fail("check-native", error)
     sys.stderr.write(done.stderr)
@@ -275,6 +277,38 @@ def _check_native(args: argparse.Namespace) -> int:
             "FMU's messages are above"))
     print(f"{args.fmu}: loads, runs and exits cleanly in a native host without Python "
           "settings")
+    return 0
+
+
+#: the bounds of a platform's run against the Linux x86_64 one (docs/importing.md)
+POSITION_BOUND, THRUST_BOUND = 1e-9, 1e-6
+
+
+def _check_platforms(args: argparse.Namespace) -> int:
+    """check-native on other platforms: the loop host there, against Linux x86_64."""
+    from auv_fmi.runners.native import NativeHostError
+    from auv_fmi.runners.platforms import PLATFORMS, check_platforms
+    from master.errors import MasterError
+
+    platforms = [p for p in PLATFORMS if p != "linux64"] if "all" in (args.platform or []) \
+        else list(dict.fromkeys(args.platform or ["linux64"]))
+    stop = args.steps * args.step if args.steps is not None else None
+    try:
+        reference, comparisons = check_platforms(Path(args.fmu), platforms, stop)
+    except (NativeHostError, MasterError, OSError) as error:
+        return _fail("check-native", error)
+    print(f"{args.fmu}: linux64 loop host, {len(reference.values)} outputs, "
+          f"{reference.us_per_step:.2f} us per step")
+    failed = []
+    for comparison in comparisons:
+        print(comparison.line())
+        if not (comparison.largest_position <= POSITION_BOUND
+                and comparison.largest_thrust <= THRUST_BOUND):
+            failed.append(comparison.platform)
+    if failed:
+        return _fail("check-native", RuntimeError(
+            f"{', '.join(failed)}: beyond {POSITION_BOUND:g} m or {THRUST_BOUND:g} N of "
+            "the linux64 binaries"))
     return 0
 
 
@@ -570,9 +604,15 @@ def parser() -> argparse.ArgumentParser:
     native = command(
         "check-native", help="run an FMU in a native host (no Python) with a minimal "
                              "environment: does it load, run and exit cleanly here?")
-    native.add_argument("fmu")
-    native.add_argument("--steps", type=int, default=1000, help="default 1000")
+    native.add_argument("fmu", help="an FMU, or a system (.ssd) of native FMUs")
+    native.add_argument("--steps", type=int, help="default 1000 (with "
+                        "--platform or a system: its DefaultExperiment unless given)")
     native.add_argument("--step", type=float, default=0.01, help="default 0.01 s")
+    native.add_argument("--platform", action="append",
+                        choices=["linux64", "win64", "aarch64-linux", "all"],
+                        help="also run its binaries for this platform (win64 under wine64, "
+                             "aarch64-linux under qemu-user) in the plain C loop and "
+                             "compare every output with linux64's; repeatable")
     native.set_defaults(run=_check_native)
 
     ablation = command("ablation", help="the controller's ablation table")

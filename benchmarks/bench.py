@@ -86,35 +86,16 @@ def in_process_run(stop: float):
 
 
 def plain_loop(system: Path, stop: float, outputs: list[str]) -> tuple[float, list[float]]:
-    """benchmarks/plain_loop.c on the system's FMUs, order and connections: its us per
-    step (the stepping loop alone) and the final values of ``outputs``."""
-    import fmpy
+    """The plain C loop (auv_fmi/runners/loop_host.c, built with -O2) on the system's
+    FMUs, order and connections: its us per step (the stepping loop alone) and the final
+    values of ``outputs``."""
+    from auv_fmi.runners.native import compile_host
+    from auv_fmi.runners.platforms import SOURCE, run_loop
 
-    from master import Runner
-
-    with Runner(system) as runner, tempfile.TemporaryDirectory() as folder:
-        binary = Path(folder) / "plain_loop"
-        subprocess.run(["cc", "-O2", "-o", str(binary), str(ROOT / "benchmarks" /
-                        "plain_loop.c"), f"-I{Path(fmpy.__file__).parent / 'c-code'}",
-                        "-ldl", "-lm"], check=True)
-        index = {name: i for i, name in enumerate(runner.order)}
-        unpacked = runner.unpacked()
-        arguments = [str(binary), "--steps", str(round(stop / STEP)), "--step", repr(STEP)]
-        for name in runner.order:
-            description = runner.checked.descriptions[name]
-            arguments += ["--fmu", str(unpacked[name]),
-                          description.coSimulation.modelIdentifier, description.guid]
-        ref = lambda e: str(runner.checked.variable(e).valueReference)  # noqa: E731
-        for c in runner.description.connections:
-            arguments += ["--link", str(index[c.start.component]), ref(c.start),
-                          str(index[c.end.component]), ref(c.end)]
-        for name in outputs:
-            component, _, variable = name.partition(".")
-            arguments += ["--out", str(index[component]),
-                          str(runner.checked.variables[component][variable].valueReference)]
-        lines = subprocess.run(arguments, check=True, capture_output=True,
-                               text=True).stdout.splitlines()
-    return float(lines[0].split()[1]), [float(line.split()[3]) for line in lines[1:]]
+    with tempfile.TemporaryDirectory() as folder:
+        host = compile_host(Path(folder) / "loop_host", source=SOURCE, flags=("-O2",))
+        run = run_loop(system, stop_time=stop, folder=Path(folder), host=host)
+    return run.us_per_step, [run.values[name] for name in outputs]
 
 
 def master_final(system: Path, stop: float, outputs: list[str], record_all: bool
@@ -249,7 +230,7 @@ def main() -> int:
     print(f"\ni/a = {i / a:.3f}   j/e = {j / e:.3f}   (target <= 1.10: isolation's cost)")
     xyz = ["plant.x", "plant.y", "plant.z"]
     print(f"\nthe native system against a plain C loop on the same FMUs (benchmarks/"
-          f"plain_loop.c), median of {args.repeats}, side by side:\n{'run':44s} "
+          f"loop_host.c), median of {args.repeats}, side by side:\n{'run':44s} "
           f"{'us/step':>9s}  final plant x, y, z")
     c_loop, master_xyz, master_all = [], [], []
     for _ in range(args.repeats):

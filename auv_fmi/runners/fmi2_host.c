@@ -28,7 +28,11 @@
 #define SUFFIX ".dll"
 #else
 #include <dlfcn.h>
+#ifdef __aarch64__ /* FMI 2.0.4, section 2.3: FMI 3.0's platform tuples for ARM */
+#define PLATFORM "aarch64-linux"
+#else
 #define PLATFORM "linux64"
+#endif
 #define SUFFIX ".so"
 #endif
 #include <math.h>

@@ -12,6 +12,7 @@ import os
 import shutil
 import subprocess
 import tempfile
+from dataclasses import dataclass
 from pathlib import Path
 
 from fmpy import extract, read_model_description
@@ -26,48 +27,89 @@ class NativeHostError(RuntimeError):
     """The native host cannot be built or the FMU cannot be prepared for it."""
 
 
-#: the win64 host's cross-compiler and its Debian package
-WIN64_COMPILER, WIN64_PACKAGE = "x86_64-w64-mingw32-gcc", "gcc-mingw-w64-x86-64"
+@dataclass(frozen=True)
+class HostPlatform:
+    """A platform the native host is built for: the FMU's binaries folder it loads from
+    (FMI 2.0), its compiler and where that comes from, how to start what it builds."""
+
+    folder: str
+    compiler: str | None  # None: this machine's cc
+    package: str | None
+    libraries: tuple[str, ...]
+    emulator: str | None = None  # the program that runs it here, and its Debian package
+    emulator_package: str | None = None
 
 
-def compile_host(target: Path, win64: bool = False) -> Path:
-    """Compile the host against the FMI 2.0 headers that fmpy ships: for this machine,
-    or with ``win64`` for Windows x86_64 (mingw-w64; ``target`` gets no suffix added),
-    to run under wine64 (:func:`wine_command`)."""
+#: linux64 natively; win64 by mingw-w64 under wine64; ARM Linux by the aarch64 GNU
+#: cross-compiler under qemu-user (its loader and libc from the cross-compiler's sysroot)
+HOST_PLATFORMS = {
+    "linux64": HostPlatform("linux64", None, None, ("-ldl", "-lm")),
+    "win64": HostPlatform("win64", "x86_64-w64-mingw32-gcc", "gcc-mingw-w64-x86-64",
+                          ("-static-libgcc", "-lm"), emulator="wine64",
+                          emulator_package="wine64"),
+    "aarch64-linux": HostPlatform("aarch64-linux", "aarch64-linux-gnu-gcc",
+                                  "gcc-aarch64-linux-gnu", ("-ldl", "-lm"), emulator="qemu-aarch64",
+                                  emulator_package="qemu-user"),
+}
+AARCH64_SYSROOT = Path("/usr/aarch64-linux-gnu")
+
+
+def compile_host(target: Path, platform: str = "linux64", source: Path = SOURCE,
+                 flags: tuple[str, ...] = ("-O1", "-g")) -> Path:
+    """Compile ``source`` (default: the FMI 2.0 host) against the FMI headers that fmpy
+    ships into ``target``, for ``platform`` (:data:`HOST_PLATFORMS`; ``target`` gets no
+    suffix added); what it builds for another platform runs under :func:`emulator`."""
     import fmpy
 
-    if win64:
-        compiler = shutil.which(WIN64_COMPILER)
-        if compiler is None:
-            raise NativeHostError(f"no {WIN64_COMPILER} (Debian package {WIN64_PACKAGE}) "
-                                  "to build the win64 host")
-        libraries = ["-static-libgcc", "-lm"]
-    else:
-        compiler = shutil.which("cc") or shutil.which("gcc")
-        if compiler is None:
-            raise NativeHostError("no C compiler (cc or gcc) on PATH to build the native host")
-        libraries = ["-ldl", "-lm"]
+    host = HOST_PLATFORMS[platform]
+    compiler = shutil.which(host.compiler or "cc") or (None if host.compiler else
+                                                      shutil.which("gcc"))
+    if compiler is None:
+        raise NativeHostError(
+            f"no {host.compiler} (Debian package {host.package}) to build the {platform} "
+            "host" if host.compiler else "no C compiler (cc or gcc) on PATH to build the "
+            "native host")
     include = Path(fmpy.__file__).parent / "c-code"
-    done = subprocess.run([compiler, "-O1", "-g", "-Wall", "-Werror", f"-I{include}", "-o",
-                           str(target), str(SOURCE), *libraries],
+    done = subprocess.run([compiler, *flags, "-Wall", "-Werror", f"-I{include}",
+                           "-o", str(target), str(source), *host.libraries],
                           capture_output=True, text=True)
     if done.returncode != 0:
-        raise NativeHostError(f"cannot compile {SOURCE}:\n{done.stderr}")
+        raise NativeHostError(f"cannot compile {source} for {platform}:\n{done.stderr}")
     return target
 
 
-def wine_command() -> list[str] | None:
-    """How to start a win64 program here: wine64 (Debian package wine64; its binary is
-    /usr/lib/wine/wine64 when not on the PATH), else None."""
-    for candidate in (shutil.which("wine64"), "/usr/lib/wine/wine64", shutil.which("wine")):
-        if candidate and Path(candidate).is_file():
-            return [candidate]
-    return None
+def emulator(platform: str) -> list[str] | None:
+    """How to start a program built for ``platform`` here: nothing for linux64, wine64
+    for win64 (Debian's wine64 keeps it in /usr/lib/wine when it is not on the PATH),
+    qemu-aarch64 with the cross-compiler's sysroot for aarch64-linux; None if that is
+    not installed."""
+    if platform == "linux64":
+        return []
+    if platform == "win64":
+        for candidate in (shutil.which("wine64"), "/usr/lib/wine/wine64", shutil.which("wine")):
+            if candidate and Path(candidate).is_file():
+                return [candidate]
+        return None
+    qemu = shutil.which("qemu-aarch64")
+    if qemu is None or not AARCH64_SYSROOT.is_dir():
+        return None
+    return [qemu, "-L", str(AARCH64_SYSROOT)]
 
 
-def wine_path(path: Path) -> str:
-    """``path`` as a win64 program under wine sees it (drive Z: is the root)."""
-    return "Z:" + str(path.resolve())
+def missing_tools(platform: str) -> str | None:
+    """What is missing here to build and run the host for ``platform``, as one line
+    naming the Debian packages; None if nothing is."""
+    host = HOST_PLATFORMS[platform]
+    missing = [f"{host.compiler} (Debian package {host.package})"] \
+        if host.compiler and shutil.which(host.compiler) is None else []
+    if emulator(platform) is None:
+        missing.append(f"{host.emulator} (Debian package {host.emulator_package})")
+    return " and ".join(missing) + f" missing for {platform}" if missing else None
+
+
+def host_path(platform: str, path: Path) -> str:
+    """``path`` as the host for ``platform`` sees it (under wine, drive Z: is the root)."""
+    return "Z:" + str(path.resolve()) if platform == "win64" else str(path)
 
 
 def fmu_args(folder: Path, inputs: dict[str, float] | None = None) -> list[str]:
