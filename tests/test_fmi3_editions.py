@@ -176,18 +176,28 @@ def test_int32_and_boolean_variables_and_a_wrong_token(fmu_dir, tmp_path):
 
 @pytest.mark.skipif(shutil.which("valgrind") is None, reason="valgrind is not installed")
 def test_valgrind_finds_nothing_in_the_editions_in_the_c_loop(paper_ssd, tmp_path, capsys):
-    """paper_native_fmi3.ssd, 10 s, in the plain C loop under valgrind: no error."""
-    from auv_fmi.runners.native import compile_host
+    """All seven editions under valgrind in the plain C loop, started with a minimal
+    environment: paper_native_fmi3.ssd for 5 s and the realistic loop's editions for 2 s
+    no error, no definite leak."""
+    from auv_fmi.runners.native import compile_host, minimal_environment
     from auv_fmi.runners.platforms import SOURCE, loop_arguments
 
+    systems = paper_ssd.parent
+    text = (systems / "realistic_native.ssd").read_text()
+    for name in FMI3_EDITIONS.values():
+        text = text.replace(f'"../fmus/{name}.fmu"', f'"../fmus/{name}3.fmu"')
+    (systems / "realistic_native_fmi3_valgrind.ssd").write_text(text)
     host = compile_host(tmp_path / "loop_host", source=SOURCE)
-    arguments, _ = loop_arguments(paper_ssd.parent / "paper_native_fmi3.ssd", "linux64",
-                                  10.0, tmp_path / "fmus")
-    done = subprocess.run(["valgrind", "--error-exitcode=9", "--leak-check=full",
-                           "--errors-for-leak-kinds=definite", str(host), *arguments],
-                          capture_output=True, text=True, timeout=900)
-    summary = re.search(r"ERROR SUMMARY: [^\n]*", done.stderr).group(0)
-    with capsys.disabled():
-        print(f"\nthe FMI 3.0 editions under valgrind: {summary}")
-    assert done.returncode == 0, done.stderr[-3000:]
-    assert summary.startswith("ERROR SUMMARY: 0 errors")
+    for system, stop in (("paper_native_fmi3.ssd", 5.0),
+                         ("realistic_native_fmi3_valgrind.ssd", 2.0)):
+        arguments, _ = loop_arguments(systems / system, "linux64", stop, tmp_path / system)
+        assert sum(a == "--fmu3" for a in arguments) == (3 if "paper" in system else 7)
+        done = subprocess.run(["valgrind", "--error-exitcode=9", "--leak-check=full",
+                               "--errors-for-leak-kinds=definite", str(host), *arguments],
+                              capture_output=True, text=True, timeout=900,
+                              env=minimal_environment(tmp_path))
+        summary = re.search(r"ERROR SUMMARY: [^\n]*", done.stderr).group(0)
+        with capsys.disabled():
+            print(f"\n{system} ({stop:g} s) under valgrind: {summary}")
+        assert done.returncode == 0, done.stderr[-3000:]
+        assert summary.startswith("ERROR SUMMARY: 0 errors")
