@@ -3,7 +3,9 @@ with a minimal environment: what the FMU Compliance Checker, OMSimulator or ecos
 
 ``auv-fmi check-native FMU`` uses it to show that an FMU loads, runs and exits cleanly
 where it is going to be used, with only the ``AUV_FMI_*`` variables of docs/importing.md
-passed through; the test suite runs it for every FMU, also under valgrind.
+passed through; the test suite runs it for every FMU, also under valgrind. The hosts of
+this module and of :mod:`auv_fmi.runners.platforms` are built for the other platforms of
+the C FMUs too (:data:`HOST_PLATFORMS`) and started there under :func:`emulator`.
 """
 
 from __future__ import annotations
@@ -29,10 +31,9 @@ class NativeHostError(RuntimeError):
 
 @dataclass(frozen=True)
 class HostPlatform:
-    """A platform the native host is built for: the FMU's binaries folder it loads from
-    (FMI 2.0), its compiler and where that comes from, how to start what it builds."""
+    """A platform the native hosts are built for: its compiler and where that comes from,
+    the libraries to link, what starts what it builds here."""
 
-    folder: str
     compiler: str | None  # None: this machine's cc
     package: str | None
     libraries: tuple[str, ...]
@@ -43,12 +44,12 @@ class HostPlatform:
 #: linux64 natively; win64 by mingw-w64 under wine64; ARM Linux by the aarch64 GNU
 #: cross-compiler under qemu-user (its loader and libc from the cross-compiler's sysroot)
 HOST_PLATFORMS = {
-    "linux64": HostPlatform("linux64", None, None, ("-ldl", "-lm")),
-    "win64": HostPlatform("win64", "x86_64-w64-mingw32-gcc", "gcc-mingw-w64-x86-64",
+    "linux64": HostPlatform(None, None, ("-ldl", "-lm")),
+    "win64": HostPlatform("x86_64-w64-mingw32-gcc", "gcc-mingw-w64-x86-64",
                           ("-static-libgcc", "-lm"), emulator="wine64",
                           emulator_package="wine64"),
-    "aarch64-linux": HostPlatform("aarch64-linux", "aarch64-linux-gnu-gcc",
-                                  "gcc-aarch64-linux-gnu", ("-ldl", "-lm"), emulator="qemu-aarch64",
+    "aarch64-linux": HostPlatform("aarch64-linux-gnu-gcc", "gcc-aarch64-linux-gnu",
+                                  ("-ldl", "-lm"), emulator="qemu-aarch64",
                                   emulator_package="qemu-user"),
 }
 AARCH64_SYSROOT = Path("/usr/aarch64-linux-gnu")
