@@ -229,7 +229,7 @@ def main() -> int:
     i, j = walls["(i)"], walls["(j)"]
     print(f"\ni/a = {i / a:.3f}   j/e = {j / e:.3f}   (target <= 1.10: isolation's cost)")
     xyz = ["plant.x", "plant.y", "plant.z"]
-    print(f"\nthe native system against a plain C loop on the same FMUs (benchmarks/"
+    print(f"\nthe native system against a plain C loop on the same FMUs (auv_fmi/runners/"
           f"loop_host.c), median of {args.repeats}, side by side:\n{'run':44s} "
           f"{'us/step':>9s}  final plant x, y, z")
     c_loop, master_xyz, master_all = [], [], []
