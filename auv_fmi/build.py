@@ -118,6 +118,14 @@ def fmi_version(source: Path) -> str:
     return etree.parse(str(source / "modelDescription.xml")).getroot().get("fmiVersion")
 
 
+def with_fmi3_editions(ssd: str) -> str:
+    """The text ``ssd`` of a system file with each FMI 2.0 C FMU it takes from ../fmus/
+    replaced by its FMI 3.0 edition (:data:`FMI3_EDITIONS`)."""
+    for edition, name in FMI3_EDITIONS.items():
+        ssd = ssd.replace(f'"../fmus/{name}.fmu"', f'"../fmus/{edition}.fmu"')
+    return ssd
+
+
 def c_fmu_version(identifier: str) -> str:
     """The fmiVersion of the C FMU ``identifier`` of :data:`C_FMUS`."""
     return "3.0" if identifier in FMI3_EDITIONS else fmi_version(C_FMUS[identifier])

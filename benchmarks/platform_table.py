@@ -19,7 +19,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from auv_fmi.build import C_FMUS, FMI3_EDITIONS, c_fmu_version  # noqa: E402
+from auv_fmi.build import C_FMUS, c_fmu_version, with_fmi3_editions  # noqa: E402
 from auv_fmi.runners.native import (  # noqa: E402
     compile_host,
     emulator,
@@ -66,9 +66,7 @@ def in_loops(work: Path) -> dict[tuple[str, str], float]:
     for name in SYSTEMS:
         text = (ROOT / "systems" / name).read_text()
         (systems / name).write_text(text)
-        for edition, fmi2 in FMI3_EDITIONS.items():
-            text = text.replace(f'"../fmus/{fmi2}.fmu"', f'"../fmus/{edition}.fmu"')
-        (systems / name.replace(".ssd", "_fmi3.ssd")).write_text(text)
+        (systems / name.replace(".ssd", "_fmi3.ssd")).write_text(with_fmi3_editions(text))
         paths += [systems / name, systems / name.replace(".ssd", "_fmi3.ssd")]
     found: dict[tuple[str, str], float] = {}
     for path in paths:

@@ -16,7 +16,7 @@ from fmpy import extract, read_model_description
 from fmpy.fmi3 import FMU3Slave, fmi3FMUState
 from fmpy.validation import validate_fmu
 
-from auv_fmi.build import C_FMUS, FMI3_EDITIONS, have_c_toolchain
+from auv_fmi.build import C_FMUS, FMI3_EDITIONS, ROOT, have_c_toolchain, with_fmi3_editions
 from auv_fmi.fmi3_edition import EditionError, model_description
 from master import simulate
 from master.errors import MasterError
@@ -58,6 +58,19 @@ def test_a_description_the_edition_cannot_translate_is_refused():
         model_description(text, "HelixReferenceC3")
 
 
+def test_paper_native_fmi3_is_paper_native_with_the_editions():
+    """systems/paper_native_fmi3.ssd is systems/paper_native.ssd with the FMI 3.0
+    editions (auv_fmi.build.with_fmi3_editions), its name and first comment aside."""
+    def body(text: str) -> str:
+        return re.sub(r"<!--.*?-->", "", text, count=1, flags=re.DOTALL)
+
+    systems = ROOT / "systems"
+    native = with_fmi3_editions((systems / "paper_native.ssd").read_text())
+    ours = (systems / "paper_native_fmi3.ssd").read_text()
+    assert native.count('C3.fmu"') == 3
+    assert body(ours) == body(native).replace('name="paper_native"', 'name="paper_native_fmi3"')
+
+
 def test_paper_native_fmi3_equals_paper_native(paper_ssd, capsys):
     """systems/paper_native_fmi3.ssd, 300 s: the same results as paper_native.ssd, every
     recorded value bit for bit (the issue's bound is 1e-9 m)."""
@@ -77,9 +90,7 @@ def test_the_realistic_loop_in_fmi3_equals_the_fmi2_one(paper_ssd):
     """realistic_native.ssd with its seven C FMUs' FMI 3.0 editions, 60 s, multi-rate,
     Int32 seeds and Boolean switches set from the system: bit for bit."""
     systems = paper_ssd.parent
-    text = (systems / "realistic_native.ssd").read_text()
-    for name in FMI3_EDITIONS.values():
-        text = text.replace(f'"../fmus/{name}.fmu"', f'"../fmus/{name}3.fmu"')
+    text = with_fmi3_editions((systems / "realistic_native.ssd").read_text())
     (systems / "realistic_native_fmi3_60s.ssd").write_text(text)
     ours = simulate(systems / "realistic_native_fmi3_60s.ssd", stop_time=60.0)
     reference = simulate(systems / "realistic_native.ssd", stop_time=60.0)
@@ -183,9 +194,7 @@ def test_valgrind_finds_nothing_in_the_editions_in_the_c_loop(paper_ssd, tmp_pat
     from auv_fmi.runners.platforms import SOURCE, loop_arguments
 
     systems = paper_ssd.parent
-    text = (systems / "realistic_native.ssd").read_text()
-    for name in FMI3_EDITIONS.values():
-        text = text.replace(f'"../fmus/{name}.fmu"', f'"../fmus/{name}3.fmu"')
+    text = with_fmi3_editions((systems / "realistic_native.ssd").read_text())
     (systems / "realistic_native_fmi3_valgrind.ssd").write_text(text)
     host = compile_host(tmp_path / "loop_host", source=SOURCE)
     for system, stop in (("paper_native_fmi3.ssd", 5.0),

@@ -26,7 +26,14 @@ from pathlib import Path
 import pytest
 
 from auv_fmi import build
-from auv_fmi.build import C_FMUS, CROSS_TARGETS, build_c_fmu, c_fmu_version, have_c_toolchain
+from auv_fmi.build import (
+    C_FMUS,
+    CROSS_TARGETS,
+    build_c_fmu,
+    c_fmu_version,
+    have_c_toolchain,
+    with_fmi3_editions,
+)
 from auv_fmi.runners.native import NativeHostError, compile_host, emulator, host_path, missing_tools
 from auv_fmi.runners.platforms import POSITIONS, THRUSTS, compare, run_loop
 from tests.fmu_tools import auv_fmi
@@ -190,9 +197,7 @@ def test_alone_in_the_native_host_each_binary_gives_the_outputs_of_the_linux64_o
 
 def realistic_fmi3(systems: Path) -> Path:
     """systems/realistic_native.ssd with the FMI 3.0 editions of its seven C FMUs."""
-    text = (systems / "realistic_native.ssd").read_text()
-    for name in FMI2_C_FMUS:
-        text = text.replace(f'"../fmus/{name}.fmu"', f'"../fmus/{name}3.fmu"')
+    text = with_fmi3_editions((systems / "realistic_native.ssd").read_text())
     assert text.count('3.fmu"') == 7
     path = systems / "realistic_native_fmi3.ssd"
     path.write_text(text)
