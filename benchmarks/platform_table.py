@@ -11,7 +11,6 @@ Usage: python benchmarks/platform_table.py
 from __future__ import annotations
 
 import os
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
@@ -20,41 +19,24 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from auv_fmi.build import C_FMUS, c_fmu_version, with_fmi3_editions  # noqa: E402
-from auv_fmi.runners.native import (  # noqa: E402
-    compile_host,
-    emulator,
-    fmu_args,
-    host_path,
-    minimal_environment,
-    missing_tools,
-)
-from auv_fmi.runners.platforms import compare, environment, run_loop  # noqa: E402
+from auv_fmi.runners.native import missing_tools  # noqa: E402
+from auv_fmi.runners.platforms import compare, run_alone, run_loop  # noqa: E402
 
 OTHERS = ("win64", "aarch64-linux")
 SYSTEMS = ("paper_native.ssd", "realistic_native.ssd")
 
 
 def alone(identifier: str, platform: str, work: Path) -> float:
-    """fmi2_host --print on linux64 and on ``platform``: the largest output difference."""
+    """The FMU alone in the native host on linux64 and on ``platform``: the largest
+    output difference."""
     from fmpy import extract
 
     from tests.test_native_host import PAPER_INPUTS
-    from tests.test_platforms import printed_outputs
 
     folder = Path(extract(str(ROOT / "fmus" / f"{identifier}.fmu"), str(work / identifier)))
-    args = ["--steps", "1000", "--print", *fmu_args(folder, PAPER_INPUTS)]
-    runs = []
-    for where in ("linux64", platform):
-        host = work / f"fmi2_host_{where}{'.exe' if where == 'win64' else ''}"
-        if not host.exists():
-            compile_host(host, where)
-        done = subprocess.run([*emulator(where), str(host),
-                               *[host_path(where, folder) if a == str(folder) else a
-                                 for a in args]], capture_output=True, text=True,
-                              env=environment() if where != "linux64" else
-                              minimal_environment(work), check=True)
-        runs.append(printed_outputs(done.stdout)[identifier])
-    return max(abs(runs[0][vr] - runs[1][vr]) for vr in runs[0])
+    ours = run_alone(folder, "linux64", work, PAPER_INPUTS)
+    theirs = run_alone(folder, platform, work, PAPER_INPUTS)
+    return max(abs(ours[vr] - theirs[vr]) for vr in ours)
 
 
 def in_loops(work: Path) -> dict[tuple[str, str], float]:

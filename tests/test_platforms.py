@@ -34,8 +34,8 @@ from auv_fmi.build import (
     have_c_toolchain,
     with_fmi3_editions,
 )
-from auv_fmi.runners.native import NativeHostError, compile_host, emulator, host_path, missing_tools
-from auv_fmi.runners.platforms import POSITIONS, THRUSTS, compare, run_loop
+from auv_fmi.runners.native import NativeHostError, missing_tools
+from auv_fmi.runners.platforms import POSITIONS, THRUSTS, compare, run_alone, run_loop
 from tests.fmu_tools import auv_fmi
 
 pytestmark = pytest.mark.skipif(not have_c_toolchain(), reason="no C compiler (gcc, cmake)")
@@ -127,12 +127,6 @@ def test_without_a_cross_compiler_the_build_says_so_once(tmp_path, monkeypatch, 
                       f"FMUs get no {target.fmi2} binaries") == 1, said
 
 
-def printed_outputs(stdout: str) -> dict[str, dict[int, float]]:
-    """``fmi2_host --print``'s outputs: {identifier: {value reference: value}}."""
-    return {m.group(1): {int(vr): float(v) for vr, v in re.findall(r"(\d+)=(\S+)", m.group(2))}
-            for m in re.finditer(r"^fmi2_host: (\S+) outputs:(.*)$", stdout, re.MULTILINE)}
-
-
 @pytest.fixture(scope="module")
 def work(tmp_path_factory) -> Path:
     """One folder for the hosts."""
@@ -152,11 +146,6 @@ def wine_prefix(tmp_path_factory):
         os.environ["WINEPREFIX"] = before
 
 
-def fmi2_host(work: Path, platform: str) -> Path:
-    path = work / f"fmi2_host_{platform}{'.exe' if platform == 'win64' else ''}"
-    return path if path.is_file() else compile_host(path, platform)
-
-
 FMI2_C_FMUS = [name for name in C_FMUS if c_fmu_version(name) == "2.0"]
 
 
@@ -169,23 +158,12 @@ def test_alone_in_the_native_host_each_binary_gives_the_outputs_of_the_linux64_o
     step within 1e-9 (positions in m, thrusts in N)."""
     from fmpy import extract
 
-    from auv_fmi.runners.native import fmu_args, minimal_environment
-    from auv_fmi.runners.platforms import environment
     from tests.test_native_host import PAPER_INPUTS
 
     require(platform)
     folder = Path(extract(str(fmu_dir / f"{identifier}.fmu"), str(tmp_path / identifier)))
-    args = ["--steps", "1000", "--print", *fmu_args(folder, PAPER_INPUTS)]
-    linux = subprocess.run([str(fmi2_host(work, "linux64")), *args], capture_output=True,
-                           text=True, env=minimal_environment(tmp_path), timeout=300)
-    there = subprocess.run([*emulator(platform), str(fmi2_host(work, platform)),
-                            *[host_path(platform, folder) if a == str(folder) else a
-                              for a in args]],
-                           capture_output=True, text=True, env=environment(), timeout=600)
-    assert linux.returncode == 0, linux.stderr[-2000:]
-    assert there.returncode == 0 and ": ok" in there.stdout, there.stderr[-2000:]
-    ours, theirs = printed_outputs(linux.stdout)[identifier], \
-        printed_outputs(there.stdout)[identifier]
+    ours = run_alone(folder, "linux64", work, PAPER_INPUTS)
+    theirs = run_alone(folder, platform, work, PAPER_INPUTS)
     assert set(ours) == set(theirs) and ours
     worst = max(abs(ours[vr] - theirs[vr]) for vr in ours)
     with capsys.disabled():

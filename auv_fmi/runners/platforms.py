@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import subprocess
 import tempfile
 from dataclasses import dataclass
@@ -175,6 +176,39 @@ def _fmu_arguments(fmu: Path, platform: str, stop_time: float | None, folder: Pa
             arguments += ["--out", "0", str(v.valueReference)]
             names.append(v.name)
     return arguments, names
+
+
+def printed_outputs(stdout: str) -> dict[str, dict[int, float]]:
+    """``fmi2_host --print``'s outputs: {identifier: {value reference: value}}."""
+    return {m.group(1): {int(vr): float(v) for vr, v in re.findall(r"(\d+)=(\S+)", m.group(2))}
+            for m in re.finditer(r"^fmi2_host: (\S+) outputs:(.*)$", stdout, re.MULTILINE)}
+
+
+def run_alone(unpacked: Path, platform: str, work: Path, inputs: dict[str, float],
+              steps: int = 1000) -> dict[int, float]:
+    """The FMI 2.0 FMU unpacked in ``unpacked`` alone in the native host (fmi2_host.c)
+    built for ``platform`` (kept in ``work`` for the next call), two instances, ``steps``
+    steps of 0.01 s, Real inputs at ``inputs`` (default: their starts): every Real output
+    of the first instance at the end, by value reference. Raises NativeHostError with the
+    host's messages when it fails."""
+    from auv_fmi.runners.native import fmu_args, minimal_environment
+
+    host = work / f"fmi2_host_{platform}{'.exe' if platform == 'win64' else ''}"
+    if not host.is_file():
+        compile_host(host, platform)
+    args = ["--steps", str(steps), "--print", *fmu_args(unpacked, inputs)]
+    args = [host_path(platform, unpacked) if a == str(unpacked) else a for a in args]
+    done = subprocess.run([*emulator(platform), str(host), *args], capture_output=True,
+                          text=True, timeout=600,
+                          env=minimal_environment(work) if platform == "linux64" else
+                          environment())
+    if done.returncode != 0 or ": ok" not in done.stdout:
+        raise NativeHostError(f"{unpacked.name} alone on {platform}: the native host exited "
+                              f"with {done.returncode}:\n{done.stderr[-2000:]}")
+    outputs = printed_outputs(done.stdout)
+    if len(outputs) != 1:
+        raise NativeHostError(f"{unpacked.name} alone on {platform}: no outputs printed")
+    return next(iter(outputs.values()))
 
 
 def build_loop_host(folder: Path, platform: str) -> Path:
