@@ -338,6 +338,9 @@ CROSS_TARGETS = (
     CrossTarget("aarch64-linux", "aarch64-linux", "aarch64-linux-gnu-gcc",
                 "gcc-aarch64-linux-gnu", ".so", ("-fPIC",)),
 )
+#: this machine's platform, which fmpy's CMake project builds for (its folders; the hosts
+#: of auv_fmi.runners are compiled with cc)
+LINUX64 = CrossTarget("linux64", "x86_64-linux", "cc", "gcc", ".so")
 _said_missing: set[str] = set()  # compilers whose absence was logged
 
 

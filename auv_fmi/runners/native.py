@@ -19,6 +19,8 @@ from pathlib import Path
 
 from fmpy import extract, read_model_description
 
+from auv_fmi.build import CROSS_TARGETS, LINUX64, CrossTarget
+
 SOURCE = Path(__file__).with_name("fmi2_host.c")
 
 #: Variables a native host passes on to the FMUs (python_host.c reads them).
@@ -31,26 +33,30 @@ class NativeHostError(RuntimeError):
 
 @dataclass(frozen=True)
 class HostPlatform:
-    """A platform the native hosts are built for: its compiler and where that comes from,
-    the libraries to link, what starts what it builds here."""
+    """A platform the native hosts are built for: its build target (compiler, Debian
+    package, the FMUs' binaries folders: auv_fmi.build's), the libraries to link, what
+    starts what it builds here."""
 
-    compiler: str | None  # None: this machine's cc
-    package: str | None
+    target: CrossTarget
     libraries: tuple[str, ...]
     emulator: str | None = None  # the program that runs it here, and its Debian package
     emulator_package: str | None = None
 
+    @property
+    def native(self) -> bool:
+        """This machine's platform (no emulator, this machine's cc)."""
+        return self.target is LINUX64
 
+
+_TARGETS = {target.fmi2: target for target in CROSS_TARGETS}
 #: linux64 natively; win64 by mingw-w64 under wine64; ARM Linux by the aarch64 GNU
 #: cross-compiler under qemu-user (its loader and libc from the cross-compiler's sysroot)
 HOST_PLATFORMS = {
-    "linux64": HostPlatform(None, None, ("-ldl", "-lm")),
-    "win64": HostPlatform("x86_64-w64-mingw32-gcc", "gcc-mingw-w64-x86-64",
-                          ("-static-libgcc", "-lm"), emulator="wine64",
+    "linux64": HostPlatform(LINUX64, ("-ldl", "-lm")),
+    "win64": HostPlatform(_TARGETS["win64"], ("-static-libgcc", "-lm"), emulator="wine64",
                           emulator_package="wine64"),
-    "aarch64-linux": HostPlatform("aarch64-linux-gnu-gcc", "gcc-aarch64-linux-gnu",
-                                  ("-ldl", "-lm"), emulator="qemu-aarch64",
-                                  emulator_package="qemu-user"),
+    "aarch64-linux": HostPlatform(_TARGETS["aarch64-linux"], ("-ldl", "-lm"),
+                                  emulator="qemu-aarch64", emulator_package="qemu-user"),
 }
 AARCH64_SYSROOT = Path("/usr/aarch64-linux-gnu")
 
@@ -63,13 +69,13 @@ def compile_host(target: Path, platform: str = "linux64", source: Path = SOURCE,
     import fmpy
 
     host = HOST_PLATFORMS[platform]
-    compiler = shutil.which(host.compiler or "cc") or (None if host.compiler else
-                                                      shutil.which("gcc"))
+    compiler = shutil.which(host.target.compiler) or (shutil.which("gcc") if host.native
+                                                      else None)
     if compiler is None:
         raise NativeHostError(
-            f"no {host.compiler} (Debian package {host.package}) to build the {platform} "
-            "host" if host.compiler else "no C compiler (cc or gcc) on PATH to build the "
-            "native host")
+            "no C compiler (cc or gcc) on PATH to build the native host" if host.native else
+            f"no {host.target.compiler} (Debian package {host.target.package}) to build "
+            f"the {platform} host")
     include = Path(fmpy.__file__).parent / "c-code"
     done = subprocess.run([compiler, *flags, "-Wall", "-Werror", f"-I{include}",
                            "-o", str(target), str(source), *host.libraries],
@@ -101,8 +107,8 @@ def missing_tools(platform: str) -> str | None:
     """What is missing here to build and run the host for ``platform``, as one line
     naming the Debian packages; None if nothing is."""
     host = HOST_PLATFORMS[platform]
-    missing = [f"{host.compiler} (Debian package {host.package})"] \
-        if host.compiler and shutil.which(host.compiler) is None else []
+    missing = [f"{host.target.compiler} (Debian package {host.target.package})"] \
+        if not host.native and shutil.which(host.target.compiler) is None else []
     if emulator(platform) is None:
         missing.append(f"{host.emulator} (Debian package {host.emulator_package})")
     return " and ".join(missing) + f" missing for {platform}" if missing else None

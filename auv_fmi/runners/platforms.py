@@ -30,10 +30,6 @@ from auv_fmi.runners.native import (
 
 SOURCE = Path(__file__).with_name("loop_host.c")
 PLATFORMS = tuple(HOST_PLATFORMS)  # linux64 (the reference), win64, aarch64-linux
-#: each platform's binaries folder for FMI 2.0 and FMI 3.0, and the library suffix
-FOLDERS = {"linux64": ("linux64", "x86_64-linux", ".so"),
-           "win64": ("win64", "x86_64-windows", ".dll"),
-           "aarch64-linux": ("aarch64-linux", "aarch64-linux", ".so")}
 #: variables whose differences are reported in metres and newtons (the issue's bounds)
 POSITIONS = ("x", "y", "z")
 THRUSTS = ("tau_u", "tau_r", "tau_w", "tau_u_actual", "tau_r_actual", "tau_w_actual")
@@ -126,8 +122,9 @@ def _fmu_option(unpacked: Path, description, platform: str, every: int, name: st
         raise NativeHostError(f"{name}: FMI {description.fmiVersion}; the loop host runs "
                               "FMI 2.0 and 3.0")
     identifier = description.coSimulation.modelIdentifier
-    binary = unpacked / "binaries" / FOLDERS[platform][1 if fmi3 else 0] / \
-        f"{identifier}{FOLDERS[platform][2]}"
+    target = HOST_PLATFORMS[platform].target
+    binary = unpacked / "binaries" / (target.fmi3 if fmi3 else target.fmi2) / \
+        f"{identifier}{target.suffix}"
     if not binary.is_file():
         raise NativeHostError(f"{name}: the FMU has no {platform} binary "
                               f"({binary.relative_to(unpacked)})")
