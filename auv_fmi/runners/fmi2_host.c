@@ -21,19 +21,9 @@
  * arguments.
  */
 #define _GNU_SOURCE
+#include "host_platform.h" /* PLATFORM2, SUFFIX, host_open, host_symbol, host_close */
 #ifdef _WIN32 /* the same host for win64 (mingw-w64), run under wine or on Windows */
-#include <windows.h>
 #define strtok_r strtok_s
-#define PLATFORM "win64"
-#define SUFFIX ".dll"
-#else
-#include <dlfcn.h>
-#ifdef __aarch64__ /* FMI 2.0.4, section 2.3: FMI 3.0's platform tuples for ARM */
-#define PLATFORM "aarch64-linux"
-#else
-#define PLATFORM "linux64"
-#endif
-#define SUFFIX ".so"
 #endif
 #include <math.h>
 #include <stdarg.h>
@@ -103,26 +93,16 @@ static int parse_list(char *text, fmi2ValueReference *vrs, fmi2Real *values, siz
 
 static int load(fmu_t *fmu)
 {
-    char path[4096];
-    snprintf(path, sizeof(path), "%s/binaries/" PLATFORM "/%s" SUFFIX, fmu->dir,
+    char path[4096], why[512];
+    snprintf(path, sizeof(path), "%s/binaries/" PLATFORM2 "/%s" SUFFIX, fmu->dir,
              fmu->identifier);
-#ifdef _WIN32
-    fmu->library = (void *)LoadLibraryA(path);
+    fmu->library = host_open(path, why, sizeof(why));
     if (fmu->library == NULL) {
-        fprintf(stderr, "fmi2_host: cannot load %s: error %lu\n", path, GetLastError());
+        fprintf(stderr, "fmi2_host: cannot load %s: %s\n", path, why);
         return 0;
     }
-#define SYMBOL(name) (void *)GetProcAddress((HMODULE)fmu->library, name)
-#else
-    fmu->library = dlopen(path, RTLD_NOW | RTLD_LOCAL);
-    if (fmu->library == NULL) {
-        fprintf(stderr, "fmi2_host: cannot load %s: %s\n", path, dlerror());
-        return 0;
-    }
-#define SYMBOL(name) dlsym(fmu->library, name)
-#endif
 #define GET(name) \
-    if ((*(void **)&fmu->name = SYMBOL("fmi2" #name)) == NULL) { \
+    if ((*(void **)&fmu->name = host_symbol(fmu->library, "fmi2" #name)) == NULL) { \
         fprintf(stderr, "fmi2_host: %s has no fmi2" #name "\n", path); \
         return 0; \
     }
@@ -194,21 +174,15 @@ static int step(fmu_t *fmu, int instances, double t, double h)
 static int stop(fmu_t *fmu, int instances)
 {
     int k, ok = 1;
+    char why[512];
     for (k = 0; k < instances; k++) {
         ok = check(fmu->Terminate(fmu->instances[k]), "fmi2Terminate", fmu, k) && ok;
         fmu->FreeInstance(fmu->instances[k]);
     }
-#ifdef _WIN32
-    if (!FreeLibrary((HMODULE)fmu->library)) {
-        fprintf(stderr, "fmi2_host: FreeLibrary of %s failed\n", fmu->identifier);
+    if (!host_close(fmu->library, why, sizeof(why))) {
+        fprintf(stderr, "fmi2_host: " HOST_CLOSE " of %s failed: %s\n", fmu->identifier, why);
         ok = 0;
     }
-#else
-    if (dlclose(fmu->library) != 0) {
-        fprintf(stderr, "fmi2_host: dlclose of %s failed: %s\n", fmu->identifier, dlerror());
-        ok = 0;
-    }
-#endif
     return ok;
 }
 

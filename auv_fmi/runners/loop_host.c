@@ -24,22 +24,7 @@
  * (the call and its status printed); 2 on bad arguments or a library that cannot load.
  */
 #define _GNU_SOURCE
-#ifdef _WIN32
-#include <windows.h>
-#define PLATFORM2 "win64"
-#define PLATFORM3 "x86_64-windows"
-#define SUFFIX ".dll"
-#else
-#include <dlfcn.h>
-#ifdef __aarch64__ /* FMI 2.0.4, section 2.3: FMI 3.0's platform tuples for ARM */
-#define PLATFORM2 "aarch64-linux"
-#define PLATFORM3 "aarch64-linux"
-#else
-#define PLATFORM2 "linux64"
-#define PLATFORM3 "x86_64-linux"
-#endif
-#define SUFFIX ".so"
-#endif
+#include "host_platform.h" /* PLATFORM2, PLATFORM3, SUFFIX, host_open, host_symbol */
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -110,22 +95,9 @@ static double now(void)
 #endif
 }
 
-static void *open_library(const char *path)
-{
-#ifdef _WIN32
-    return (void *)LoadLibraryA(path);
-#else
-    return dlopen(path, RTLD_NOW | RTLD_LOCAL);
-#endif
-}
-
 static void *need(void *library, const char *path, const char *name)
 {
-#ifdef _WIN32
-    void *f = (void *)GetProcAddress((HMODULE)library, name);
-#else
-    void *f = dlsym(library, name);
-#endif
+    void *f = host_symbol(library, name);
     if (!f) { fprintf(stderr, "loop_host: %s has no %s\n", path, name); exit(2); }
     return f;
 }
@@ -174,15 +146,9 @@ static void load(fmu_t *f, int index, int fmi3, char **arg, double start)
     const char *dir = arg[0], *identifier = arg[1], *guid = arg[2];
     snprintf(path, sizeof(path), "%s/binaries/%s/%s" SUFFIX, dir, fmi3 ? PLATFORM3 : PLATFORM2,
              identifier);
-    void *library = open_library(path);
-    if (!library) {
-#ifdef _WIN32
-        fprintf(stderr, "loop_host: cannot load %s (error %lu)\n", path, GetLastError());
-#else
-        fprintf(stderr, "loop_host: cannot load %s (%s)\n", path, dlerror());
-#endif
-        exit(2);
-    }
+    char why[512];
+    void *library = host_open(path, why, sizeof(why));
+    if (!library) { fprintf(stderr, "loop_host: cannot load %s (%s)\n", path, why); exit(2); }
     f->fmi3 = fmi3;
     f->every = atoi(arg[3]);
     if (f->every < 1) { fprintf(stderr, "loop_host: EVERY of %s must be >= 1\n", path); exit(2); }

@@ -78,7 +78,8 @@ def compile_host(target: Path, platform: str = "linux64", source: Path = SOURCE,
             f"the {platform} host")
     include = Path(fmpy.__file__).parent / "c-code"
     done = subprocess.run([compiler, *flags, "-Wall", "-Werror", f"-I{include}",
-                           "-o", str(target), str(source), *host.libraries],
+                           f"-I{source.parent}", "-o", str(target), str(source),
+                           *host.libraries],
                           capture_output=True, text=True)
     if done.returncode != 0:
         raise NativeHostError(f"cannot compile {source} for {platform}:\n{done.stderr}")
