@@ -133,7 +133,8 @@ def write_edition(source: Path, identifier: str, target: Path) -> Path:
     its description, sources/ (the FMI 2.0 sources and the edition's C file) and
     sources/buildDescription.xml. Returns ``target``."""
     fmi2 = (source / "modelDescription.xml").read_bytes()
-    listed = etree.fromstring(fmi2).findall("CoSimulation/SourceFiles/File")
+    root2 = etree.fromstring(fmi2)
+    listed = root2.findall("CoSimulation/SourceFiles/File")
     if len(listed) != 1:
         raise EditionError(f"{source}: the edition needs exactly one source file listed, "
                            f"found {len(listed)}")
@@ -141,10 +142,10 @@ def write_edition(source: Path, identifier: str, target: Path) -> Path:
     description = model_description(fmi2, identifier)
     shutil.copytree(source / "sources", target / "sources")
     edition = f"{Path(main).stem}3.c"
-    instantiation_token = etree.fromstring(description).get("instantiationToken")
-    name2 = etree.fromstring(fmi2).find("CoSimulation").get("modelIdentifier")
+    name2 = root2.find("CoSimulation").get("modelIdentifier")
     (target / "sources" / edition).write_text(
-        edition_source(identifier, name2, main, instantiation_token), encoding="utf-8")
+        edition_source(identifier, name2, main, token(identifier, root2.get("guid"))),
+        encoding="utf-8")
     (target / "sources" / "buildDescription.xml").write_bytes(
         build_description(identifier, edition))
     (target / "modelDescription.xml").write_bytes(description)

@@ -68,12 +68,11 @@ def loop_arguments(system: Path, platform: str, stop_time: float | None = None,
     """The loop host's arguments for ``system`` (an .ssd of native FMUs, or one .fmu) on
     ``platform``, and the names of the outputs it prints, in their order. The FMUs are
     unpacked into ``folder`` (default: a new temporary one, left to the caller)."""
-    from fmpy import extract, read_model_description
+    from fmpy import extract
 
     folder = Path(folder or tempfile.mkdtemp(prefix="auv_fmi_loop_"))
     if system.suffix == ".fmu":
-        return _fmu_arguments(system, platform, stop_time, folder, extract,
-                              read_model_description)
+        return _fmu_arguments(system, platform, stop_time, folder)
     from master import Runner
 
     with Runner(system, stop_time=stop_time) as runner:
@@ -151,9 +150,11 @@ def _start_option(index: int, variable, value, what: str) -> list[str]:
     return [kind, str(index), str(variable.valueReference), text]
 
 
-def _fmu_arguments(fmu: Path, platform: str, stop_time: float | None, folder: Path,
-                   extract, read_model_description) -> tuple[list[str], list[str]]:
+def _fmu_arguments(fmu: Path, platform: str, stop_time: float | None, folder: Path
+                   ) -> tuple[list[str], list[str]]:
     """One FMU alone: its DefaultExperiment (or 10 s at 0.01 s), inputs at their starts."""
+    from fmpy import extract, read_model_description
+
     if not fmu.is_file():
         raise NativeHostError(f"{fmu}: no such FMU")
     try:
@@ -209,9 +210,10 @@ def run_alone(unpacked: Path, platform: str, work: Path, inputs: dict[str, float
 
 
 def build_loop_host(folder: Path, platform: str) -> Path:
-    """The loop host compiled for ``platform`` into ``folder``."""
-    suffix = ".exe" if platform == "win64" else ""
-    return compile_host(folder / f"loop_host_{platform}{suffix}", platform, SOURCE)
+    """The loop host compiled for ``platform`` into ``folder``, unless it is there from an
+    earlier call (as :func:`run_alone` keeps the native host)."""
+    host = folder / f"loop_host_{platform}{'.exe' if platform == 'win64' else ''}"
+    return host if host.is_file() else compile_host(host, platform, SOURCE)
 
 
 def environment() -> dict[str, str]:
