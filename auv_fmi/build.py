@@ -91,6 +91,7 @@ STATE_OPTIONS = ("--handle-state", "--serialize-state")
 C_FMUS = {"AUVPlantC": ROOT / "plant_fmu" / "c",
           "ARCControllerC": ROOT / "controller_fmu" / "c",
           "HelixReferenceC": ROOT / "reference_fmu" / "c",
+          "LOSPIDControllerC": ROOT / "lospid_fmu" / "c",
           # the realistic loop's C twins (docs/realism.md, docs/native.md)
           "NavigationSensorsC": ROOT / "sensors_fmu" / "c",
           "ThrustersC": ROOT / "thruster_fmu" / "c",

@@ -72,6 +72,11 @@ MODELS = {
         ROOT / "current_fmu" / "c", "oceancurrent_variables.h", ("oceancurrent.c",),
         "Ocean current as bounded first-order Gauss-Markov processes (Fossen), in C (same "
         "as OceanCurrent, the same random numbers)", "current_fmu.core:CurrentParameters"),
+    "LOSPIDControllerC": CModel(
+        "LOSPIDControllerC", "lospid_fmu.slave_lospidcontroller:LOSPIDController",
+        ROOT / "lospid_fmu" / "c", "lospidcontroller_variables.h", ("lospidcontroller.c",),
+        "Line-of-sight guidance with PID autopilots, in C (same as LOSPIDController): the "
+        "baseline for ARCController", "lospid_fmu.core:LOSPIDParameters"),
     "NavigationFilterC": CModel(
         "NavigationFilterC", "navigation_fmu.slave_navigationfilter:NavigationFilter",
         ROOT / "navigation_fmu" / "c", "navigationfilter_variables.h",

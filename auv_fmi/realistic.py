@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from controller_fmu import ARCController, ARCParameters
+from controller_fmu.core import ESTIMATE_INPUTS
 from current_fmu.core import OUTPUTS as CURRENT_OUTPUTS
 from current_fmu.core import CurrentParameters, OceanCurrent
 from lospid_fmu.core import LOSPIDController, LOSPIDParameters
@@ -38,10 +39,13 @@ from thruster_fmu.core import AXES, ThrusterParameters, Thrusters
 REALISTIC_ARC = {"thrust_lag": 0.2, "position_noise": 0.01,
                  "depth_noise": 0.005, "heading_noise": 0.0008, "yaw_rate_noise": 0.0005,
                  "velocity_noise": 0.0025, "sigma_u_min": -40.0, "sigma_u_max": 40.0,
-                 "sigma_v_min": -40.0, "sigma_v_max": 40.0}
+                 "sigma_v_min": -40.0, "sigma_v_max": 40.0, "acceleration_inputs": True,
+                 "force_inputs": True}
+#: the plant's acceleration outputs, recorded as the co-simulation records them
+PLANT_RATES = ("udot", "vdot", "rdot", "wdot")
 #: What both realistic systems set on the navigation filter: it is given the commanded
 #: thrust and lags it as the thrusters do.
-REALISTIC_NAVIGATION = {"thrust_lag": 0.2}
+REALISTIC_NAVIGATION = {"thrust_lag": 0.2, "force_share": 0.01}
 
 
 @dataclass
@@ -90,7 +94,6 @@ def simulate(sc: RealisticScenario) -> dict[str, np.ndarray]:
         for name, value in values.items():
             columns.setdefault(f"{prefix}.{name}", []).append(value)
 
-    truth = dict(zip(STATE_NAMES, plant.state))
     ref = sc.helix.evaluate(0.0)
     flow = current.outputs if current else {"current_x": 0.0, "current_y": 0.0,
                                             "current_z": 0.0}
@@ -101,10 +104,12 @@ def simulate(sc: RealisticScenario) -> dict[str, np.ndarray]:
     rates = plant.derivatives(0.0, plant.state, 0.0, 0.0, 0.0, current=(
         start_flow["current_x"], start_flow["current_y"], start_flow["current_z"]))[4:]
     accelerations = (rates[0], rates[1], rates[3])
+    truth = dict(zip(STATE_NAMES, plant.state)) | dict(zip(PLANT_RATES, rates))
     # initialisation: every component's initial outputs, as the master propagates them;
     # the sensors report provisionally what they see before the plant's initialisation,
     # its outputs' start values (0)
-    measured = dict(sensors.preview(0.0, (0.0,) * 8, (0.0,) * 3)) if sensors else truth
+    measured = (dict(sensors.preview(0.0, (0.0,) * 8, (0.0,) * 3)) if sensors
+                else dict(zip(STATE_NAMES, plant.state)))
     estimate = dict(navigation.preview(measured)) if navigation else measured
     command = dict(controller.outputs)
     applied = {f"tau_{a}": 0.0 for a in AXES}
@@ -140,7 +145,12 @@ def simulate(sc: RealisticScenario) -> dict[str, np.ndarray]:
             estimate = measured
         if k % every == 0:
             h_c = communication_time(k + every, 0.0, sc.step) - t
-            command = dict(controller.step(t, h_c, [estimate[v] for v in state_names], ref))
+            state = [estimate[v] for v in state_names]
+            if isinstance(controller, ARCController):  # the filter's accelerations, forces
+                command = dict(controller.step(t, h_c, state, ref, [
+                    estimate.get(name, 0.0) for name in ESTIMATE_INPUTS]))
+            else:
+                command = dict(controller.step(t, h_c, state, ref))
         cmd = (command["tau_u"], command["tau_r"], command["tau_w"])
         applied = dict(thrusters.step(t, h, cmd)) if thrusters else dict(
             zip(("tau_u", "tau_r", "tau_w"), cmd))
@@ -149,7 +159,7 @@ def simulate(sc: RealisticScenario) -> dict[str, np.ndarray]:
         rates = plant.derivatives(t_next, plant.state, applied["tau_u"], applied["tau_r"],
                                   applied["tau_w"], current=held)[4:]
         accelerations = (rates[0], rates[1], rates[3])
-        truth = dict(zip(state_names, plant.state))
+        truth = dict(zip(state_names, plant.state)) | dict(zip(PLANT_RATES, rates))
         if current:
             flow = dict(current.step(t, h))
         ref = sc.helix.evaluate(t_next)

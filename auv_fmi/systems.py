@@ -1,7 +1,8 @@
 """The realistic loop's system files, written from one description: ``systems/realistic.ssd``
 (ARC), ``systems/realistic_lospid.ssd`` (LOS + PID as ``controller``) and
-``systems/realistic_native.ssd`` (the C twins of every FMU of realistic.ssd: no Python in
-the loop, for Monte Carlo studies), the same loop. ``python -m auv_fmi.systems`` rewrites
+``systems/realistic_native.ssd`` and ``systems/realistic_lospid_native.ssd`` (the C twins
+of every FMU of the first two: no Python in the loop, for Monte Carlo studies), the same
+loop. ``python -m auv_fmi.systems`` rewrites
 them; tests/test_realistic.py keeps them equal to what this module writes.
 
 The loop (docs/realism.md): the plant's true state goes to the sensors, their reports to
@@ -24,6 +25,9 @@ STATE = ("x", "y", "z", "psi", "u", "v", "r", "w")
 REFERENCE = ("x_d", "y_d", "z_d", "dx_d", "dy_d", "dz_d", "ddx_d", "ddy_d", "ddz_d",
              "dddx_d", "dddy_d", "dddz_d")
 ACCELERATIONS = ("udot", "vdot", "wdot")
+#: what the navigation filter gives ARC besides the state: its estimates of the
+#: accelerations (the plant's names) and of the unmodelled forces
+ESTIMATES = ("udot", "vdot", "rdot", "wdot", "f_u", "f_v", "f_r", "f_w")
 SPECIFIC_FORCE = ("a_x", "a_y", "a_z")
 THRUST = ("tau_u", "tau_r", "tau_w")
 CHANNEL_TIMES = ("position_time", "depth_time", "heading_time", "yaw_rate_time",
@@ -46,6 +50,7 @@ def connections() -> list[tuple[str, str, str, str]]:
     links += [("sensors", s, "navigation", f"{s}_m") for s in (*STATE, *SPECIFIC_FORCE)]
     links += [("sensors", t, "navigation", t) for t in CHANNEL_TIMES]
     links += [("navigation", s, "controller", s) for s in STATE]
+    links += [("navigation", e, "controller", e) for e in ESTIMATES]
     links += [("reference", d, "controller", d) for d in REFERENCE]
     links += [("controller", t, "thrusters", f"{t}_cmd") for t in THRUST]
     links += [("controller", t, "navigation", t) for t in THRUST]
@@ -54,17 +59,21 @@ def connections() -> list[tuple[str, str, str, str]]:
     return links
 
 
-def _number(value: float) -> str:
-    return repr(float(value))
+def _value(value: float | bool) -> str:
+    """An ssv value element: ssv:Boolean for a Boolean, else ssv:Real."""
+    if isinstance(value, bool):
+        return f'<ssv:Boolean value="{str(value).lower()}"/>'
+    return f'<ssv:Real value="{float(value)!r}"/>'
 
 
 #: the C twin of each FMU of the loop (docs/native.md)
 NATIVE = {"HelixReference": "HelixReferenceC", "NavigationSensors": "NavigationSensorsC",
           "NavigationFilter": "NavigationFilterC", "ARCController": "ARCControllerC",
+          "LOSPIDController": "LOSPIDControllerC",
           "Thrusters": "ThrustersC", "AUVPlant": "AUVPlantC", "OceanCurrent": "OceanCurrentC"}
 
 
-def system_file(name: str, controller: str, bindings: dict[str, float], comment: str,
+def system_file(name: str, controller: str, bindings: dict[str, float | bool], comment: str,
                 native: bool = False) -> str:
     """The .ssd text of the realistic loop with ``controller`` as the controller's FMU
     (``native``: every FMU's C twin)."""
@@ -83,8 +92,8 @@ def system_file(name: str, controller: str, bindings: dict[str, float], comment:
                   "        <ssd:ParameterValues>",
                   f'          <ssv:ParameterSet version="1.0" name="{name}">',
                   "            <ssv:Parameters>"]
-        lines += [f"              <ssv:Parameter name={quoteattr(key)}><ssv:Real value="
-                  f'"{_number(value)}"/></ssv:Parameter>' for key, value in bindings.items()]
+        lines += [f"              <ssv:Parameter name={quoteattr(key)}>{_value(value)}"
+                  "</ssv:Parameter>" for key, value in bindings.items()]
         lines += ["            </ssv:Parameters>", "          </ssv:ParameterSet>",
                   "        </ssd:ParameterValues>", "      </ssd:ParameterBinding>",
                   "    </ssd:ParameterBindings>"]
@@ -134,6 +143,11 @@ def files() -> dict[Path, str]:
             "realistic_lospid", "LOSPIDController", navigation,
             "The loop of systems/realistic.ssd with LOS + PID as the controller: the "
             "baseline."),
+        ROOT / "systems" / "realistic_lospid_native.ssd": system_file(
+            "realistic_lospid_native", "LOSPIDController", navigation,
+            "The loop of systems/realistic_lospid.ssd with the C twin of every FMU "
+            "(docs/native.md):\n     the baseline for Monte Carlo studies against "
+            "systems/realistic_native.ssd.", native=True),
         ROOT / "systems" / "realistic_native.ssd": system_file(
             "realistic_native", "ARCController", arc | navigation,
             "The loop of systems/realistic.ssd with the C twin of every FMU (docs/native.md):"

@@ -130,7 +130,7 @@ def design(p, period: float) -> LoopDesign:
     filter_omega = min(p.filter_omega, NYQUIST_SHARE * math.pi / period)
     a = p.k_v / p.m_v  # the sway pole at v = 0
     authority = min(1.0, max(p.course_authority, AUTHORITY_MARGIN * a / omega_max))
-    heading_law = p.velocity_noise > 0.0
+    heading_law = p.velocity_noise > 0.0 and not p.acceleration_inputs
     crab_filter_max = p.crab_filter_max
     if heading_law:
         crab_filter_max = max(crab_filter_max, 2.0 * lam[1] * omega_n[1])

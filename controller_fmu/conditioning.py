@@ -58,8 +58,9 @@ class Conditioning:
     def _correct(predicted: float, measured: float, gain: float) -> float:
         return measured if gain == 1.0 else predicted + gain * (measured - predicted)
 
-    def update(self, state, dt: float) -> tuple[float, ...]:
-        """The conditioned state at this sample (``state`` measured, dt since the last)."""
+    def update(self, state, dt: float, accelerations=None) -> tuple[float, ...]:
+        """The conditioned state at this sample (``state`` measured, dt since the last;
+        ``accelerations``: udot, vdot, wdot, which then predict the velocities)."""
         if not self.active:
             return tuple(state)
         x, y, z, psi, u, v, r, w = state
@@ -70,6 +71,10 @@ class Conditioning:
         c, s = math.cos(psi), math.sin(psi)  # eq (1) with the measured speeds: no lag
         px, py, pz = cx + dt * (u * c - v * s), cy + dt * (u * s + v * c), cz + dt * w
         ppsi = cpsi + dt * r
+        if accelerations is not None:  # the velocities predicted with them: no lag
+            cu = cu + dt * accelerations[0]
+            cv = cv + dt * accelerations[1]
+            cw = cw + dt * accelerations[2]
         k_u, k_v, k_w = self.k_nu
         # the heading's correction toward the measurement, wrapped (psi is not)
         psi_c = psi if self.k_psi == 1.0 else ppsi + self.k_psi * math.remainder(

@@ -26,6 +26,7 @@ from controller_fmu.adaptation import RLSEstimator, regression
 from controller_fmu.conditioning import Conditioning
 from controller_fmu.crab import (
     alos_rate,
+    course_lookahead,
     crab_angle,
     sideslip_filter_bandwidth,
     sideslip_weight,
@@ -39,6 +40,7 @@ from controller_fmu.guidance import (
     path_course,
     safe_inverse,
     sideslip,
+    sideslip_rate,
     soft_switch,
     wrap,
 )
@@ -48,11 +50,19 @@ from fmu_common.validate import InputError
 STATE_INPUTS = ("x", "y", "z", "psi", "u", "v", "r", "w")
 REFERENCE_INPUTS = ("x_d", "y_d", "z_d", "dx_d", "dy_d", "dz_d", "ddx_d", "ddy_d", "ddz_d",
                     "dddx_d", "dddy_d", "dddz_d")
+#: optional inputs, used only where ``acceleration_inputs`` / ``force_inputs`` say they are
+#: connected: a navigation filter's estimates of the accelerations (the plant's output
+#: names) and of the unmodelled forces (the filter's names)
+ACCELERATION_INPUTS = ("udot", "vdot", "rdot", "wdot")
+FORCE_INPUTS = ("f_u", "f_v", "f_r", "f_w")
+ESTIMATE_INPUTS = ACCELERATION_INPUTS + FORCE_INPUTS
 #: units of the controller's inputs, for their descriptions (and so modelDescription.xml)
 INPUT_UNITS = {"x": "m", "y": "m", "z": "m", "psi": "rad", "u": "m/s", "v": "m/s",
                "r": "rad/s", "w": "m/s"}
 INPUT_UNITS |= {name: {"": "m", "d": "m/s", "dd": "m/s2", "ddd": "m/s3"}[name[:-3]]
                 for name in REFERENCE_INPUTS}
+INPUT_UNITS |= {"udot": "m/s2", "vdot": "m/s2", "rdot": "rad/s2", "wdot": "m/s2", "f_u": "N",
+                "f_v": "N", "f_r": "N m", "f_w": "N"}
 ESTIMATE_OUTPUTS = tuple(f"{name}_hat" for name in THETA_NAMES)
 OUTPUTS = ("tau_u", "tau_r", "tau_w", *ESTIMATE_OUTPUTS, "stage", "rho_e", "gamma_e", "z_e",
            "e_u", "e_r", "e_w")
@@ -98,6 +108,7 @@ class ARCController:
         self.beta_i = 0.0
         self.beta_lp = 0.0
         self.beta_i_rate = 0.0
+        self.f_v_lp = 0.0  # the low-passed sway force (acceleration inputs)
         self.signals: np.ndarray | None = None  # regression signals at the previous sample
         self.applied = (0.0, 0.0, 0.0)  # thrust held since the previous sample
         self.outputs = dict.fromkeys(OUTPUTS, 0.0)
@@ -117,7 +128,8 @@ class ARCController:
             "period": None if self.loop is None else self.loop.period,
             "conditioning": None if self.conditioning is None else self.conditioning.save(),
             "time": self.time, "beta": self.beta,
-            "crab": [self.weight, self.beta_ff, self.beta_lp, self.beta_i, self.beta_i_rate],
+            "crab": [self.weight, self.beta_ff, self.beta_lp, self.beta_i, self.beta_i_rate,
+                     self.f_v_lp],
             "signals": None if self.signals is None else self.signals.tolist(),
             "applied": list(self.applied), "outputs": dict(self.outputs),
         }
@@ -138,8 +150,8 @@ class ARCController:
         f.held = None if state["regression_held"] is None else np.array(
             state["regression_held"], float)
         self.time, self.beta = state["time"], state["beta"]
-        (self.weight, self.beta_ff, self.beta_lp, self.beta_i,
-         self.beta_i_rate) = state["crab"]
+        (self.weight, self.beta_ff, self.beta_lp, self.beta_i, self.beta_i_rate,
+         self.f_v_lp) = state["crab"]
         self.signals = None if state["signals"] is None else np.array(state["signals"], float)
         self.applied = tuple(state["applied"])
         self.outputs = dict(state["outputs"])
@@ -157,13 +169,19 @@ class ARCController:
 
     # ------------------------------------------------------------------ objectives
     def objectives(self, state, ref, betadot: float, crab: tuple[float, float] = (0.0, 0.0),
-                   weight: float = 1.0) -> Objectives:
+                   weight: float = 1.0, trim: tuple[float, float] | None = None
+                   ) -> Objectives:
         """Errors (5)-(9) and virtual controls (13)-(15), (19)-(20), blended.
 
         The steered angle is psi + w beta + (1 - w) beta_hat, with ``crab`` = (beta_hat,
         its rate) and ``weight`` = w: w = 1 is the paper's course psi + beta (6), (9);
-        w < 1 steers the heading with the crab angle compensated (controller_fmu.crab)."""
+        w < 1 steers the heading with the crab angle compensated (controller_fmu.crab).
+        With the acceleration inputs (``trim`` = the ALOS integral and its rate, given
+        apart from beta_hat) the sideslip rate is fed forward at ``sideslip_rate_share``,
+        the integral trims the steered angle at any w, and the look-ahead follows
+        controller_fmu.crab.course_lookahead."""
         p = self.p
+        lookahead = p.lookahead if trim is None else self.lookahead()
         x, y, z, psi, u, v, r, _ = state
         x_d, y_d, z_d, dx_d, dy_d, dz_d, ddx_d, ddy_d = ref[:8]
         c, s = math.cos(psi), math.sin(psi)
@@ -190,9 +208,9 @@ class ARCController:
         e_c = -sp * x_ew + cp * y_ew
         if p.cross_track:  # chi_T = chi_path - atan(e_c / Delta)
             e_c_rate = -path_rate * (cp * x_ew + sp * y_ew) - sp * xdot_ew + cp * ydot_ew
-            ratio = e_c / p.lookahead
+            ratio = e_c / lookahead
             course_t = path - math.atan(ratio)
-            course_t_rate = path_rate - e_c_rate / p.lookahead / (1.0 + ratio * ratio)
+            course_t_rate = path_rate - e_c_rate / lookahead / (1.0 + ratio * ratio)
         alpha_u_t = -r * y_eb + dx_d * c + dy_d * s - p.k_rho * x_eb
 
         # soft switch: blend the objectives (angles as unit vectors)
@@ -200,7 +218,16 @@ class ARCController:
         course_d = blend_angles(sigma, los, course_t)
         course_d_rate = sigma * los_rate + (1.0 - sigma) * course_t_rate
         beta_hat, beta_hat_rate = crab
-        gamma_e = wrap(psi + weight * beta + (1.0 - weight) * beta_hat - course_d)
+        if trim is None:
+            gamma_e = wrap(psi + weight * beta + (1.0 - weight) * beta_hat - course_d)
+            alpha_r = -weight * betadot - (1.0 - weight) * beta_hat_rate + course_d_rate \
+                - p.k_gamma * gamma_e
+        else:  # the real-loop form (docs/controller.md, "The controller behind a filter")
+            gamma_e = wrap(psi + weight * beta + (1.0 - weight) * beta_hat + trim[0]
+                           - course_d)
+            alpha_r = -weight * p.sideslip_rate_share * betadot \
+                - (1.0 - weight) * beta_hat_rate - trim[1] + course_d_rate \
+                - p.k_gamma * gamma_e
         z_e = z - z_d  # (7)
         return Objectives(
             stage=sigma,
@@ -209,34 +236,77 @@ class ARCController:
             z_e=z_e,
             x_eb=x_eb,
             alpha_u=clamp(sigma * alpha_u_a + (1.0 - sigma) * alpha_u_t, p.alpha_u_min,
-                          p.alpha_u_max),
-            alpha_r=clamp(-weight * betadot - (1.0 - weight) * beta_hat_rate + course_d_rate
-                          - p.k_gamma * gamma_e, -p.alpha_r_max, p.alpha_r_max),
+                          self.approach_speed_limit(v, sigma)),
+            alpha_r=clamp(alpha_r, -p.alpha_r_max, p.alpha_r_max),
             alpha_w=clamp(dz_d - p.k_z * z_e, -p.alpha_w_max, p.alpha_w_max),  # (15)
             beta=beta,
             e_c=e_c,
         )
 
-    def _crab(self, state, ref, beta: float, dt: float, first: bool
+    def lookahead(self) -> float:
+        """The look-ahead Delta in use with the acceleration inputs: ``lookahead`` scaled
+        with the estimated masses (controller_fmu.crab.course_lookahead)."""
+        th = self.rls.theta
+        return course_lookahead(self.p.lookahead, th[0], th[1])
+
+    def approach_speed_limit(self, v: float, sigma: float) -> float:
+        """The upper bound of alpha_u: alpha_u_max, and in the approach stage (weight
+        sigma) the speed at which the Munk moment |m_u - m_v| u |v| of the estimated masses
+        and the sway v takes ``munk_share`` of tau_r_max, so that the yaw moment keeps
+        authority while the vehicle turns onto the reference (docs/controller.md, "A
+        bounded approach")."""
+        p, th = self.p, self.rls.theta
+        moment = p.munk_share * p.tau_r_max
+        arm = abs(th[0] - th[1]) * abs(v)
+        if moment <= 0.0 or sigma <= 0.0 or arm * p.alpha_u_max <= moment:
+            return p.alpha_u_max
+        return sigma * (moment / arm) + (1.0 - sigma) * p.alpha_u_max
+
+    def _sway_force(self, state, estimates) -> float:
+        """The disturbances' sway force f_v for the crab angle: the navigation filter's
+        (``force_inputs``); else the sway equation (3) at the acceleration inputs,
+        m_v vdot + m_u u r + d_v v with the estimated masses (``acceleration_inputs``);
+        else a disturbance observer of the filtered regression signals of (24)-(27), which
+        differentiates v (H_f s v) and so is left out under the heading law."""
+        p, th = self.p, self.rls.theta
+        if p.force_inputs:
+            return estimates[5]
+        v = state[5]
+        if p.acceleration_inputs:
+            return th[1] * estimates[1] + th[0] * state[4] * state[6] \
+                + (p.k_v + p.k_vv * abs(v)) * v
+        if self.loop.heading_law:
+            return 0.0
+        lin_f = self.regression_filter.linear
+        return sway_force(th[0], th[1], v, lin_f[1], lin_f[5], lin_f[10], p.tau_f)
+
+    def _crab(self, state, ref, estimates, beta: float, dt: float, first: bool
               ) -> tuple[float, float]:
         """beta_hat and its rate (controller_fmu.crab): the steady crab angle of the sway
-        equation (3) along the reference, for the sway force a disturbance observer sees
-        (the filtered regression signals of (24)-(27) and the estimated masses), plus the
-        low-passed deviation of the measured sideslip ``beta`` from it, plus the ALOS
-        integral."""
+        equation (3) along the reference for the disturbances' sway force
+        (:meth:`_sway_force`), plus the low-passed deviation of the measured sideslip
+        ``beta`` from it, plus the ALOS integral."""
         if not self.p.crab_compensation:
             return 0.0, 0.0
-        p, th, lin_f = self.p, self.rls.theta, self.regression_filter.linear
+        p, th = self.p, self.rls.theta
         _, turn_rate = path_course(ref[3], ref[4], ref[6], ref[7], p.speed_scale)
-        f_v = 0.0 if self.loop.heading_law else sway_force(
-            th[0], th[1], state[5], lin_f[1], lin_f[5], lin_f[10], p.tau_f)
+        f_v = self._sway_force(state, estimates)
+        if p.acceleration_inputs:  # low-passed: the estimate's noise would steer the bow
+            if first:
+                self.f_v_lp = f_v
+            elif dt > 0.0:
+                self.f_v_lp += (1.0 - math.exp(-p.force_filter * dt)) * (f_v - self.f_v_lp)
+            f_v = self.f_v_lp
         beta_ff = crab_angle(math.hypot(ref[3], ref[4]), turn_rate, th[0], f_v, p.k_v,
                              p.k_vv, p.crab_max)
         rate = 0.0 if first or dt <= 0.0 else (beta_ff - self.beta_ff) / dt
+        if p.acceleration_inputs:  # its difference quotient is not fed forward
+            rate = 0.0
         self.beta_ff = beta_ff
         # the measured sideslip's deviation from it, low-passed below the course zero
         omega = sideslip_filter_bandwidth(th[0], th[1], p.k_v, p.crab_filter_share,
-                                          self.loop.crab_filter_max)
+                                          self.loop.crab_filter_max, self.weight,
+                                          p.crab_zero_damping)
         deviation = beta - beta_ff
         if not first:
             self.beta_lp += (1.0 - math.exp(-omega * dt)) * (deviation - self.beta_lp)
@@ -244,6 +314,8 @@ class ARCController:
         rate += omega * (deviation - self.beta_lp)
         if not first:
             self.beta_i = clamp(self.beta_i + dt * self.beta_i_rate, -p.crab_max, p.crab_max)
+        if p.acceleration_inputs:  # the ALOS integral trims the steered angle at any w
+            return beta_ff, rate
         return beta_ff + self.beta_i, rate + self.beta_i_rate
 
     # ------------------------------------------------------------------ adaptation
@@ -274,8 +346,10 @@ class ARCController:
             return 0.0
         return min(bound * bound / (4.0 * eps), cap * mass_min / h)
 
-    def step(self, t: float, h: float, state, ref) -> dict[str, float]:
-        """Process the sample at time t; return the outputs, thrust held over [t, t + h]."""
+    def step(self, t: float, h: float, state, ref, estimates=None) -> dict[str, float]:
+        """Process the sample at time t; return the outputs, thrust held over [t, t + h].
+        ``estimates``: the optional inputs ESTIMATE_INPUTS (udot ... wdot, f_u ... f_w),
+        used where ``acceleration_inputs`` / ``force_inputs`` say so (None: none given)."""
         p = self.p
         if self.time is not None and not t > self.time:
             raise InputError(f"the sample at t = {t:.6g} s is not after the previous one at "
@@ -289,20 +363,41 @@ class ARCController:
         damping = p.damping(u, v, r, w)
         signals = self._signals(state, damping)
         self._adapt(signals, dt)
-        guide = self.conditioning.update(state, dt)  # the guidance's inputs
+        if estimates is None:
+            estimates = (0.0,) * len(ESTIMATE_INPUTS)
+        accelerations = ((estimates[0], estimates[1], estimates[3])
+                         if p.acceleration_inputs else None)
+        guide = self.conditioning.update(state, dt, accelerations)  # the guidance's inputs
 
         first = self.time is None
         beta_now = sideslip(guide[4], guide[5], p.speed_scale)
-        betadot = 0.0 if first or dt <= 0.0 else wrap(beta_now - self.beta) / dt
-        if p.crab_compensation:  # w from the current mass estimates
+        if p.acceleration_inputs:  # the rate of the sideslip from the accelerations
+            betadot = sideslip_rate(guide[4], guide[5], estimates[0], estimates[1],
+                                    p.speed_scale)
+        else:  # its difference quotient
+            betadot = 0.0 if first or dt <= 0.0 else wrap(beta_now - self.beta) / dt
+        accelerations_in = p.acceleration_inputs
+        if p.crab_compensation:  # w from the current mass estimates; with the acceleration
+            # inputs the paper's authority, the loop's being on the sideslip rate's share
+            authority = p.course_authority if accelerations_in else loop.course_authority
             self.weight = 0.0 if loop.heading_law else sideslip_weight(
-                self.rls.theta[0], self.rls.theta[1], loop.course_authority)
-        crab = self._crab(guide, ref, beta_now, dt, first)
-        obj = self.objectives(guide, ref, betadot, crab, self.weight)
+                self.rls.theta[0], self.rls.theta[1], authority)
+        crab = self._crab(guide, ref, estimates, beta_now, dt, first)
+        trim = (self.beta_i, self.beta_i_rate) if accelerations_in else None
+        obj = self.objectives(guide, ref, betadot, crab, self.weight, trim)
         if p.crab_compensation:  # ALOS: integrate in the tracking stage only
-            self.beta_i_rate = (1.0 - obj.stage) * alos_rate(obj.e_c, p.lookahead,
-                                                             p.alos_gain)
-        alphas = (obj.alpha_u, obj.alpha_r, obj.alpha_w)
+            lookahead = self.lookahead() if accelerations_in else p.lookahead
+            self.beta_i_rate = (1.0 - obj.stage) * alos_rate(obj.e_c, lookahead, p.alos_gain)
+        alpha_r_in = obj.alpha_r
+        if accelerations_in:  # the command filter differentiates alpha_r without the part
+            # of the sideslip rate that the yaw rate drives: its yaw acceleration, fed back
+            # through the filter's lag, would undamp the yaw loop
+            th = self.rls.theta
+            u_g, v_g, r_g = guide[4], guide[5], guide[6]
+            alpha_r_in = obj.alpha_r + self.weight * p.sideslip_rate_share * sideslip_rate(
+                u_g, v_g, th[1] * v_g * r_g / th[0], -th[0] * u_g * r_g / th[1],
+                p.speed_scale)
+        alphas = (obj.alpha_u, alpha_r_in, obj.alpha_w)
         rates = [f.update(a, dt)[1] for f, a in zip(self.filters, alphas)]
         ad_u, ad_r, ad_w = rates
         e_u, e_r, e_w = u - obj.alpha_u, r - obj.alpha_r, w - obj.alpha_w  # (10)-(12)
@@ -331,6 +426,9 @@ class ARCController:
         tau_u = -psi_u + d_u * u - (p.k_us1 + k_u2) * e_u - p.k_ub * obj.x_eb
         tau_r = -psi_r + d_r * r - (p.k_rs1 + k_r2) * e_r - p.k_rb * obj.gamma_e
         tau_w = -psi_w + d_w * w - (p.k_ws1 + k_w2) * e_w - p.k_wb * obj.z_e
+        if p.force_inputs:  # the filter's forces beyond the adapted constant ones
+            tau_u -= estimates[4] - (c * s_u + s * s_v)
+            tau_w -= estimates[7] - (W + s_w - p.W)
         tau = (clamp(tau_u, -p.tau_u_max, p.tau_u_max), clamp(tau_r, -p.tau_r_max, p.tau_r_max),
                clamp(tau_w, -p.tau_w_max, p.tau_w_max))
 

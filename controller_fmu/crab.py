@@ -60,17 +60,29 @@ def alos_rate(e_c: float, lookahead: float, gain: float) -> float:
 
 
 def sideslip_filter_bandwidth(m_u: float, m_v: float, k_v: float, share: float,
-                              limit: float) -> float:
+                              limit: float, weight: float, damping: float) -> float:
     """Bandwidth omega_c of the low-pass F = omega_c / (s + omega_c) on the measured
     sideslip's deviation from the feed-forward. Steering psi + w beta + (1 - w) (beta_ff +
-    F (beta - beta_ff)) keeps the zeros of r -> steered angle in the left half plane
-    (linearised: s^2 (1 - w m_u/m_v) + s (a + omega_c (1 - m_u/m_v)) + a omega_c) iff
-    omega_c < z = a / (m_u/m_v - 1), a = k_v / m_v: the zero at v = 0, its lowest value
-    (quadratic damping only raises a). omega_c = share * z, at most ``limit`` (also where
-    m_u <= m_v: no zero)."""
-    if m_u <= m_v:
-        return limit
-    return min(limit, share * k_v / m_v / (m_u / m_v - 1.0))
+    F (beta - beta_ff)) gives, linearised, the zeros of r -> steered angle
+
+        (1 - w mu) s^2 + (a + omega_c (1 - mu)) s + a omega_c,   mu = m_u / m_v,
+
+    a = k_v / m_v (the sway pole at v = 0, its lowest value: quadratic damping only raises
+    a). In the left half plane iff omega_c < z = a / (mu - 1) for mu > 1: omega_c = share *
+    z, at most ``limit`` (also where mu <= 1). Then the largest such omega_c at which the
+    zeros are damped at least ``damping``: their damping (a + (1 - mu) omega_c) /
+    (2 sqrt((1 - w mu) a omega_c)) is that much iff, with x = sqrt(omega_c),
+    (1 - mu) x^2 - b x + a >= 0, b = 2 damping sqrt((1 - w mu) a): it holds below the
+    smaller positive root 2 a / (b + sqrt(b^2 - 4 (1 - mu) a)) and, for mu < 1, again
+    above the larger one; everywhere where the discriminant is negative."""
+    mu, a = m_u / m_v, k_v / m_v
+    omega = limit if m_u <= m_v else min(limit, share * a / (mu - 1.0))
+    lead = (1.0 - weight * mu) * a
+    if a + (1.0 - mu) * omega >= 2.0 * damping * math.sqrt(lead * omega):
+        return omega  # damped enough as it is
+    b = 2.0 * damping * math.sqrt(lead)
+    x = 2.0 * a / (b + math.sqrt(b * b - 4.0 * (1.0 - mu) * a))
+    return min(omega, x * x)
 
 
 def sideslip_weight(m_u: float, m_v: float, authority: float) -> float:
@@ -79,3 +91,20 @@ def sideslip_weight(m_u: float, m_v: float, authority: float) -> float:
     the steered angle, 1 - w m_u / m_v, is at least kappa = ``authority`` > 0, so the
     internal sway dynamics of the closed loop stay stable (pole -a / (1 - w m_u / m_v))."""
     return min(1.0, (1.0 - authority) * m_v / m_u)
+
+
+#: the look-ahead's scale with the sideslip fed back at weight w = 1 (acceleration inputs):
+#: at least LOOKAHEAD_LOW of ``lookahead`` for mass ratios up to LOOKAHEAD_RATIO, then up by
+#: LOOKAHEAD_SLOPE per unit of m_u / m_v, at most LOOKAHEAD_HIGH (docs/controller.md)
+LOOKAHEAD_LOW, LOOKAHEAD_HIGH, LOOKAHEAD_SLOPE, LOOKAHEAD_RATIO = 0.5, 1.5, 2.5, 0.8
+
+
+def course_lookahead(lookahead: float, m_u: float, m_v: float) -> float:
+    """The line-of-sight look-ahead Delta with the measured sideslip fed back: the
+    cross-track loop's bandwidth U / Delta can double where the course follows the
+    measured sideslip at full weight (m_u / m_v <= 0.85, w = 1), and must fall where the
+    steered angle leans on the crab estimate (w < 1) and, for m_u > m_v, below the course
+    zero: Delta times 0.5 up to m_u / m_v = 0.8, rising linearly to 1 at 1.0 and 1.5 at
+    1.2 (measured on the realistic loop's Monte Carlo, docs/realism.md)."""
+    scale = LOOKAHEAD_LOW + LOOKAHEAD_SLOPE * (m_u / m_v - LOOKAHEAD_RATIO)
+    return lookahead * min(max(scale, LOOKAHEAD_LOW), LOOKAHEAD_HIGH)

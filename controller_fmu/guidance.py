@@ -46,6 +46,28 @@ def sideslip(u: float, v: float, speed_scale: float) -> float:
     return math.atan2(weight * v * inv_speed, weight * u * inv_speed + (1.0 - weight))
 
 
+def sideslip_rate(u: float, v: float, udot: float, vdot: float, speed_scale: float) -> float:
+    """The rate of :func:`sideslip` for the accelerations udot, vdot: its exact derivative
+    (the chain rule through the blend with the body x axis), (u vdot - v udot) / (u^2 + v^2)
+    of (14), (20) when moving ahead with u >> U0. No difference quotient: the rate of a
+    navigation filter's velocity estimate, which it corrects in steps, is not smooth; its
+    accelerations are (docs/controller.md, "The controller in a real loop")."""
+    if u <= 0.0:
+        return 0.0
+    u2, s2 = u * u, speed_scale * speed_scale
+    n2 = u2 + v * v
+    n = math.sqrt(n2)
+    weight = u2 / (u2 + s2)
+    dweight = 2.0 * u * s2 / ((u2 + s2) * (u2 + s2)) * udot
+    cu, cv = u / n, v / n
+    dcu = (v * v * udot - u * v * vdot) / (n2 * n)
+    dcv = (u2 * vdot - u * v * udot) / (n2 * n)
+    X, Y = weight * cu + (1.0 - weight), weight * cv
+    dX = dweight * (cu - 1.0) + weight * dcu
+    dY = dweight * cv + weight * dcv
+    return (X * dY - Y * dX) / (X * X + Y * Y)
+
+
 def soft_switch(distance: float, switch_distance: float) -> float:
     """Stage weight sigma = tanh((d / d0)^2): 1 far from the reference (approach stage),
     0 on it (tracking stage); smooth, with zero slope at d = 0 so that tracking is not

@@ -16,16 +16,17 @@ from dataclasses import asdict, dataclass, fields
 from controller_fmu.design import DERIVED, THETA_NAMES, pending
 from fmu_common.validate import ParameterError, finite, nonnegative, positive
 
-BOOLEAN_NAMES = ("adaptation", "robust", "cross_track", "crab_compensation")
+BOOLEAN_NAMES = ("adaptation", "robust", "cross_track", "crab_compensation",
+                 "acceleration_inputs", "force_inputs")
 # Parameters that may have any sign, or be zero; every other number must be > 0, or 0 where
 # it is derived from the vehicle (controller_fmu.design.DERIVED).
 _SIGNED = {f"{name}{suffix}" for name in THETA_NAMES[4:] for suffix in ("_hat0", "_min", "_max")}
 _SIGNED |= {"W"}
 _ZERO_ALLOWED = {"mu", "kappa", "alpha_u_min", "k_u", "k_uu", "k_v", "k_vv", "k_r", "k_rr",
                  "k_w", "k_ww", "x_eb_scale", "speed_scale", "los_distance_min",
-                 "alos_gain", "crab_filter_share", "thrust_lag", "input_delay",
+                 "alos_gain", "crab_filter_share", "munk_share", "thrust_lag", "input_delay",
                  "position_noise", "depth_noise", "heading_noise", "yaw_rate_noise",
-                 "velocity_noise", *DERIVED}
+                 "velocity_noise", "sideslip_rate_share", *DERIVED}
 
 
 def value_check(name: str):
@@ -99,6 +100,9 @@ class ARCParameters:
     crab_max: float = 1.0  # rad, bound of the crab angle and of its ALOS integral
     crab_filter_share: float = 0.3  # sideslip low-pass bandwidth / course zero z
     crab_filter_max: float = 0.5  # rad/s, its bandwidth where there is no zero
+    crab_zero_damping: float = 0.5  # least damping of the zeros of r -> steered angle
+    # -- approach stage: the Munk moment (m_u - m_v) u v at most this share of tau_r_max
+    munk_share: float = 0.5  # 0: no bound
     # -- the loop it runs in (controller_fmu.bandwidth); the defaults are the paper's --
     thrust_lag: float = 0.0  # s, time constant of the thrusters' first-order lag
     input_delay: float = 0.0  # s, delay of the measurements (latency; a period in Jacobi)
@@ -109,6 +113,12 @@ class ARCParameters:
     heading_noise: float = 0.0  # rad
     yaw_rate_noise: float = 0.0  # rad/s
     velocity_noise: float = 0.0  # m/s
+    # estimates it receives besides the state (a navigation filter's): false, ignored
+    acceleration_inputs: bool = False  # udot, vdot, rdot, wdot
+    force_inputs: bool = False  # f_u, f_v, f_r, f_w
+    # with the acceleration inputs (docs/controller.md, "The controller behind a filter"):
+    sideslip_rate_share: float = 0.5  # share of the sideslip rate fed forward in alpha_r
+    force_filter: float = 0.5  # rad/s, low-pass of the sway force for the crab angle
     # -- the vehicle's nominal model (same names as the plant) --
     m_u: float = 215.0  # kg
     m_v: float = 265.0  # kg
@@ -152,6 +162,9 @@ class ARCParameters:
         if self.crab_filter_share >= 1.0:
             raise ParameterError(f"parameter crab_filter_share = {self.crab_filter_share} "
                                  "must be below 1 (at 1 the filter reaches the course zero)")
+        if self.sideslip_rate_share > 1.0:
+            raise ParameterError(f"parameter sideslip_rate_share = {self.sideslip_rate_share} "
+                                 "must be at most 1 (1: the paper's law)")
         if self.crab_max >= 1.5:
             raise ParameterError(f"parameter crab_max = {self.crab_max} must be below 1.5 rad")
         if pending(self):  # checked once derived (controller_fmu.design.derive)
@@ -233,6 +246,10 @@ DESCRIPTIONS = {
     "crab_filter_share": "bandwidth of the sideslip low-pass as a share of the course "
                          "zero a / (m_u / m_v - 1) [1]",
     "crab_filter_max": "bandwidth of the sideslip low-pass without such a zero [rad/s]",
+    "crab_zero_damping": "least damping ratio of the linearised zeros from the yaw rate to "
+                         "the steered angle; bounds the sideslip low-pass [1]",
+    "munk_share": "share of tau_r_max that the Munk moment (m_u - m_v) u v may take in the "
+                  "approach stage, which bounds its speed; 0: no bound [1]",
     "thrust_lag": "time constant of the thrusters' first-order lag; 0: instant thrust [s]",
     "input_delay": "delay of the measurements: sensor latency, one period under Jacobi [s]",
     "phase_budget": "phase that sampling, delay and thrust lag may take from each loop at "
@@ -242,6 +259,17 @@ DESCRIPTIONS = {
     "heading_noise": "noise (1 sigma) of the psi input; 0: exact [rad]",
     "yaw_rate_noise": "noise (1 sigma) of the r input; 0: exact [rad/s]",
     "velocity_noise": "noise (1 sigma) of the u, v, w inputs; 0: exact [m/s]",
+    "acceleration_inputs": "the inputs udot, vdot, rdot, wdot are connected (a navigation "
+                           "filter's estimates or the plant's accelerations): the sideslip "
+                           "rate and the velocities' conditioning use them; false: ignored",
+    "force_inputs": "the inputs f_u, f_v, f_r, f_w are connected (a navigation filter's "
+                    "unmodelled forces): the crab angle's sway force is f_v, and the forces "
+                    "beyond the adapted constant ones are fed forward in surge and heave; "
+                    "false: ignored",
+    "sideslip_rate_share": "share of the sideslip rate fed forward in the yaw-rate virtual "
+                           "control when acceleration_inputs (1: eqs (14), (20)) [1]",
+    "force_filter": "bandwidth of the low-pass on the sway force of the crab angle when "
+                    "acceleration_inputs [rad/s]",
     "m_u": "nominal surge mass, with added mass [kg]",
     "m_v": "nominal sway mass, with added mass [kg]",
     "m_r": "nominal yaw inertia, with added inertia [kg m2]",

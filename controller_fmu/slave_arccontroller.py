@@ -9,7 +9,13 @@ of a controller that has not sampled yet: zero thrust, the initial estimates.
 
 from dataclasses import fields
 
-from controller_fmu.core import INPUT_UNITS, OUTPUTS, REFERENCE_INPUTS, STATE_INPUTS
+from controller_fmu.core import (
+    ESTIMATE_INPUTS,
+    INPUT_UNITS,
+    OUTPUTS,
+    REFERENCE_INPUTS,
+    STATE_INPUTS,
+)
 from controller_fmu.core import ARCController as ARCCore
 from controller_fmu.parameters import BOOLEAN_NAMES, THETA_UNITS, ARCParameters, description
 from fmu_common.slave import PAPER_EXPERIMENT
@@ -32,7 +38,18 @@ OUTPUT_TEXT = {
     "e_r": "yaw-rate error, eq (11) [rad/s]", "e_w": "heave speed error, eq (12) [m/s]",
 }
 INPUT_TEXT |= {name: f"reference {name} [{INPUT_UNITS[name]}]" for name in REFERENCE_INPUTS}
-INPUTS = STATE_INPUTS + REFERENCE_INPUTS
+INPUT_TEXT |= {
+    "udot": "surge acceleration, used if acceleration_inputs",
+    "vdot": "sway acceleration, used if acceleration_inputs",
+    "rdot": "yaw acceleration, used if acceleration_inputs",
+    "wdot": "heave acceleration, used if acceleration_inputs",
+    "f_u": "unmodelled surge force (a navigation filter's), used if force_inputs",
+    "f_v": "unmodelled sway force (a navigation filter's), used if force_inputs",
+    "f_r": "unmodelled yaw moment (a navigation filter's), used if force_inputs",
+    "f_w": "unmodelled heave force (a navigation filter's), used if force_inputs",
+}
+INPUT_TEXT |= {name: f"{INPUT_TEXT[name]} [{INPUT_UNITS[name]}]" for name in ESTIMATE_INPUTS}
+INPUTS = STATE_INPUTS + REFERENCE_INPUTS + ESTIMATE_INPUTS
 
 
 class ARCController(Fmi2Slave):
@@ -74,7 +91,7 @@ class ARCController(Fmi2Slave):
     def step(self, t: float, h: float) -> None:
         values = [getattr(self, name) for name in INPUTS]
         check_inputs(INPUTS, values, t)
-        self._publish(self.core.step(t, h, values[:8], values[8:]))
+        self._publish(self.core.step(t, h, values[:8], values[8:20], values[20:]))
 
     def _publish(self, outputs: dict) -> None:
         for name, value in outputs.items():

@@ -3,7 +3,7 @@ does not use are accepted and ignored), so that an SSP file swaps one for the ot
 
 from dataclasses import fields
 
-from controller_fmu.core import INPUT_UNITS, REFERENCE_INPUTS, STATE_INPUTS
+from controller_fmu.core import ESTIMATE_INPUTS, INPUT_UNITS, REFERENCE_INPUTS, STATE_INPUTS
 from fmu_common.slave import PAPER_EXPERIMENT
 from fmu_common.slave import GuardedSlave as Fmi2Slave  # pythonfmu finds "(Fmi2Slave):"
 from fmu_common.validate import check_inputs
@@ -15,7 +15,7 @@ UNITS = {"switch_distance": "m", "lookahead": "m", "k_at": "1/s", "u_max": "m/s"
          "kd_psi": "N m s/rad", "kp_z": "N/m", "ki_z": "N/m s", "kd_z": "N s/m",
          "integral_limit_u": "N", "integral_limit_psi": "N m", "integral_limit_z": "N",
          "tau_u_max": "N", "tau_r_max": "N m", "tau_w_max": "N"}
-INPUTS = STATE_INPUTS + REFERENCE_INPUTS
+INPUTS = STATE_INPUTS + REFERENCE_INPUTS + ESTIMATE_INPUTS
 
 
 class LOSPIDController(Fmi2Slave):
@@ -35,6 +35,8 @@ class LOSPIDController(Fmi2Slave):
             self.add_input(name, 0.0, f"plant {name} [{INPUT_UNITS[name]}]")
         for name in REFERENCE_INPUTS:
             self.add_input(name, 0.0, f"reference {name} [{INPUT_UNITS[name]}]")
+        for name in ESTIMATE_INPUTS:  # ARCController's optional inputs: accepted, unused
+            self.add_input(name, 0.0, f"{name}, not used [{INPUT_UNITS[name]}]")
         for name, unit in (("tau_u", "N"), ("tau_r", "N m"), ("tau_w", "N")):
             self.add_output(name, 0.0, f"{name} after the limit [{unit}]")
         self.core = LOSPIDCore(default)
@@ -53,5 +55,5 @@ class LOSPIDController(Fmi2Slave):
     def step(self, t: float, h: float) -> None:
         values = [getattr(self, name) for name in INPUTS]
         check_inputs(INPUTS, values, t)
-        for name, value in self.core.step(t, h, values[:8], values[8:]).items():
+        for name, value in self.core.step(t, h, values[:8], values[8:20]).items():
             setattr(self, name, value)

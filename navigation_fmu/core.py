@@ -42,7 +42,15 @@ Timing, as the controller's: ``step(t, measurements, thrust)`` predicts from the
 step to t with the thrust held over that interval, fuses what is new, and returns the
 estimate at t, held by the caller over [t, t + h]. The first step starts the filter from
 the measurements; before it, :meth:`NavigationFilter.preview` passes them on. With
-``enabled`` false the outputs are the measurements bit for bit.
+``enabled`` false the outputs are the measurements bit for bit (the accelerations: the
+accelerometers' specific force plus the measured velocities' Coriolis terms, rdot 0).
+
+Outputs: the estimate under the plant's names with its standard deviations ``sd_*``, the
+gyro bias, the unmodelled forces f_u ... f_w, and the accelerations udot, vdot, rdot, wdot
+(the plant's output names) that the model (3)-(4) gives at the estimate with the thrust
+delivered at t, each with its standard deviation from the covariance (G P G^T, G the
+model's Jacobian rows). They are what a controller needs instead of differentiating the
+estimate (docs/realism.md): the accelerometers make them smooth at their 100 Hz.
 """
 
 from __future__ import annotations
@@ -58,6 +66,11 @@ from thruster_fmu.core import lag_step
 
 STATE_NAMES = ("x", "y", "z", "psi", "u", "v", "r", "w")
 EXTRA_NAMES = ("b_r", "f_u", "f_v", "f_r", "f_w")
+#: the estimated accelerations, under the plant's output names (eqs (3)-(4) at the estimate
+#: with the thrust at t), and the standard deviations published beside them
+ACCELERATION_NAMES = ("udot", "vdot", "rdot", "wdot")
+FORCE_NAMES = EXTRA_NAMES[1:]
+SD_NAMES = (*STATE_NAMES, *ACCELERATION_NAMES, *FORCE_NAMES)
 N = 17
 I_PSI, I_R, I_B, I_F, I_G = 3, 6, 8, 9, 13
 #: channel -> (its state indices, its measured variables)
@@ -147,6 +160,8 @@ class NavigationFilter:
         self.outputs = dict.fromkeys(STATE_NAMES, 0.0)
         self.outputs |= {f"sd_{n}": 0.0 for n in STATE_NAMES}
         self.outputs |= dict.fromkeys(EXTRA_NAMES, 0.0)
+        self.outputs |= dict.fromkeys(ACCELERATION_NAMES, 0.0)
+        self.outputs |= {f"sd_{n}": 0.0 for n in (*ACCELERATION_NAMES, *FORCE_NAMES)}
 
     # ------------------------------------------------------------------ model
     def derivatives(self, X, tau) -> list[float]:
@@ -310,11 +325,23 @@ class NavigationFilter:
             self.history.pop(0)
         return self._publish(measured)
 
+    def thrust_now(self) -> list[float]:
+        """The delivered thrust at the filter's time: the lag's state, or without a lag
+        the thrust input held over the step that ended then."""
+        return list(self.applied) if self.p.thrust_lag == 0.0 else list(self.thrust)
+
     def _publish(self, measured: dict[str, float]) -> dict[str, float]:
         out = self.outputs
         if not self.p.enabled:
             for name in STATE_NAMES:
                 out[name] = measured[name]
+            # the accelerometers' specific force with the measured velocities' Coriolis
+            # terms (a_x = udot - v r, a_y = vdot + u r, a_z = wdot); r is not measured
+            u, v, r = measured["u"], measured["v"], measured["r"]
+            out["udot"] = measured["a_x"] + v * r
+            out["vdot"] = measured["a_y"] - u * r
+            out["rdot"] = 0.0
+            out["wdot"] = measured["a_z"]
             return out
         X, P = self.X, self.P
         for i, name in enumerate(STATE_NAMES):
@@ -322,6 +349,16 @@ class NavigationFilter:
             out[f"sd_{name}"] = math.sqrt(max(float(P[i, i]), 0.0))
         for i, name in enumerate(EXTRA_NAMES):
             out[name] = float(X[I_B + i])
+        # the accelerations of eqs (3)-(4) at the estimate, and their standard deviations
+        # from the covariance (g(X) linearised: G P G^T, G the Jacobian's rows)
+        rates = self.derivatives(X.tolist(), self.thrust_now())
+        G = self.jacobian(X)[4:8]
+        spread = np.einsum("ij,jk,ik->i", G, P, G)
+        for i, name in enumerate(ACCELERATION_NAMES):
+            out[name] = rates[4 + i]
+            out[f"sd_{name}"] = math.sqrt(max(float(spread[i]), 0.0))
+        for i, name in enumerate(FORCE_NAMES):
+            out[f"sd_{name}"] = math.sqrt(max(float(P[I_F + i, I_F + i]), 0.0))
         return out
 
     # ------------------------------------------------------------------ state

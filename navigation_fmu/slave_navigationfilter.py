@@ -4,8 +4,9 @@ navigation_fmu.core.NavigationFilter.
 Inputs: the sensors' reports as ``<name>_m`` with each channel's time of validity
 (``<channel>_time``, the sensors' output names) and the thrust; outputs: the estimate
 under the plant's own names (x ... w), so that it drops in between sensors and
-controller, its standard deviations ``sd_<name>``, the gyro bias and the unmodelled
-forces. Timing as the controller's: do_step(t, h) predicts to t, fuses what is new and
+controller, its standard deviations ``sd_<name>``, the gyro bias, the unmodelled
+forces and the accelerations udot ... wdot (the plant's names), with their standard
+deviations. Timing as the controller's: do_step(t, h) predicts to t, fuses what is new and
 holds the estimate at t over [t, t + h]; the first step starts the filter from the
 measurements then present; after initialisation the outputs are the measurements.
 """
@@ -15,7 +16,13 @@ from dataclasses import fields
 from fmu_common.slave import PAPER_EXPERIMENT
 from fmu_common.slave import GuardedSlave as Fmi2Slave  # pythonfmu finds "(Fmi2Slave):"
 from fmu_common.validate import check_inputs
-from navigation_fmu.core import CHANNELS, EXTRA_NAMES, STATE_NAMES
+from navigation_fmu.core import (
+    ACCELERATION_NAMES,
+    CHANNELS,
+    EXTRA_NAMES,
+    FORCE_NAMES,
+    STATE_NAMES,
+)
 from navigation_fmu.core import NavigationFilter as FilterCore
 from navigation_fmu.core import NavigationParameters as Parameters
 
@@ -59,6 +66,9 @@ EXTRA = {"b_r": "estimated gyro bias [rad/s]", "f_u": "estimated unmodelled surg
          "f_v": "estimated unmodelled sway force [N]",
          "f_r": "estimated unmodelled yaw moment [N m]",
          "f_w": "estimated unmodelled heave force [N]"}
+ACCELERATION = {"udot": ("surge acceleration", "m/s2"), "vdot": ("sway acceleration", "m/s2"),
+                "rdot": ("yaw acceleration", "rad/s2"), "wdot": ("heave acceleration", "m/s2")}
+FORCE_UNIT = {"f_u": "N", "f_v": "N", "f_r": "N m", "f_w": "N"}
 
 
 class NavigationFilter(Fmi2Slave):
@@ -94,6 +104,16 @@ class NavigationFilter(Fmi2Slave):
                             f"standard deviation of the {name} estimate [{UNIT[name]}]")
         for name in EXTRA_NAMES:
             self.add_output(name, 0.0, EXTRA[name])
+        for name in ACCELERATION_NAMES:
+            text, unit = ACCELERATION[name]
+            self.add_output(name, 0.0, f"estimated {text}, eqs (3)-(4) at the estimate "
+                            f"[{unit}]")
+        for name in ACCELERATION_NAMES:
+            self.add_output(f"sd_{name}", 0.0,
+                            f"standard deviation of the {name} estimate [{ACCELERATION[name][1]}]")
+        for name in FORCE_NAMES:
+            self.add_output(f"sd_{name}", 0.0, f"standard deviation of the {name} estimate "
+                            f"[{FORCE_UNIT[name]}]")
         self.core: FilterCore | None = None
         self._start_time = 0.0
 

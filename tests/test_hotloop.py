@@ -274,7 +274,8 @@ def test_every_system_in_systems_runs_in_c_or_says_why_not(paper_ssd, monkeypatc
             assert fast.table.tobytes() == slow.table.tobytes(), ssd.name
             monkeypatch.setattr(hotloop, "ENABLED", True)
         (in_c if qualifies else in_python).add(ssd.name)
-    assert in_c == {"paper_native.ssd", "paper_native_fmi3.ssd", "realistic_native.ssd"}
+    assert in_c == {"paper_native.ssd", "paper_native_fmi3.ssd", "realistic_native.ssd",
+                    "realistic_lospid_native.ssd"}
     assert in_python == {"paper.ssd", "paper_cplant.ssd", "paper_lospid.ssd",
                          "paper_fmi3.ssd", "realistic.ssd", "realistic_lospid.ssd"}
 

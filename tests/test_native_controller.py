@@ -14,6 +14,7 @@ from fmpy.fmi1 import FMICallException
 from auv_fmi.back_to_back import CASES, closed_loop, open_loop
 from auv_fmi.c_model import MODELS, files
 from controller_fmu import OUTPUTS, REFERENCE_INPUTS, STATE_INPUTS
+from controller_fmu.core import ESTIMATE_INPUTS
 from reference_fmu.core import OUTPUT_NAMES
 from tests.fmu_tools import interface, model_errors
 
@@ -33,7 +34,7 @@ def test_the_c_fmu_has_the_variables_of_the_python_fmu(fmu_dir, python, native):
     units and descriptions, and the default experiment."""
     expected, got = interface(fmu_dir / f"{python}.fmu"), interface(fmu_dir / f"{native}.fmu")
     assert got == expected
-    assert len(got[0]) == (141 if python == "ARCController" else 18)
+    assert len(got[0]) == (155 if python == "ARCController" else 18)
 
 
 def test_the_c_fmus_need_no_python_and_ship_their_sources(fmu_dir, tmp_path):
@@ -192,10 +193,10 @@ def test_a_bad_reference_parameter_gives_the_same_message(open_fmu):
     assert "initialisation failed: parameter omega = inf is not finite" in native[0]
 
 
-def test_inputs_are_the_state_then_the_reference(fmu_dir):
+def test_inputs_are_the_state_then_the_reference_then_the_estimates(fmu_dir):
     description = read_model_description(str(fmu_dir / "ARCControllerC.fmu"))
     inputs = [v.name for v in description.modelVariables if v.causality == "input"]
-    assert inputs == [*STATE_INPUTS, *REFERENCE_INPUTS]
+    assert inputs == [*STATE_INPUTS, *REFERENCE_INPUTS, *ESTIMATE_INPUTS]
     outputs = [v.name for v in description.modelVariables if v.causality == "output"]
     assert outputs == list(OUTPUTS)
     assert np.all([v.initial == "exact" for v in description.modelVariables

@@ -30,6 +30,40 @@ def test_gauss_seidel_equals_the_in_process_loop_at_every_step(paper_ssd):
     np.testing.assert_array_equal(cosim["controller.tau_u"], truth["controller.tau_u"])
 
 
+BEFORE = json.loads((ROOT / "tests" / "data" / "paper_before_estimates.json").read_text())
+
+
+def _last_row(results, names) -> dict[str, str]:
+    return {name: repr(float(results[name][-1])) for name in names}
+
+
+def test_without_the_estimate_inputs_the_controller_is_the_one_before_them(paper_ssd):
+    """The paper's loop gives the bits it gave before the controller had the optional
+    acceleration and force inputs (tests/data/paper_before_estimates.json, written by
+    git 3083e26's code): the Python cores over 100 s in process, the C twins over 300 s
+    through the co-simulation; and the in-process loop with those inputs fed (the plant's
+    accelerations, arbitrary forces) but not switched on is the same to the bit."""
+    python = in_process(Scenario(stop_time=100.0))
+    assert _last_row(python, BEFORE["python_100s"]) == BEFORE["python_100s"]
+    native = simulate(paper_ssd.with_name("paper_native.ssd"))
+    assert _last_row(native, BEFORE["native_300s"]) == BEFORE["native_300s"]
+
+
+def test_the_estimate_inputs_are_ignored_unless_switched_on():
+    from controller_fmu import ARCController
+    from reference_fmu.core import Helix
+
+    helix = Helix()
+    state = [0.3, -0.2, 0.1, 0.2, 0.6, 0.05, 0.02, 0.01]
+    plain, fed = ARCController(), ARCController()
+    for k in range(200):
+        ref = helix.evaluate(0.01 * k)
+        a = plain.step(0.01 * k, 0.01, state, ref)
+        b = fed.step(0.01 * k, 0.01, state, ref, [0.3, -0.1, 0.05, 0.2, 40.0, -7.0, 3.0, 9.0])
+        assert dict(a) == dict(b)
+        state = [s + 0.001 * (i + 1) for i, s in enumerate(state)]
+
+
 def test_jacobi_runs_with_one_more_sample_of_delay(paper_ssd):
     names = ["plant.x", "plant.tau_u", "controller.tau_u"]
     jacobi = simulate(paper_ssd, stop_time=20.0, algorithm="jacobi", record=names)

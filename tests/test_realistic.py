@@ -8,6 +8,7 @@ exactly."""
 
 from __future__ import annotations
 
+import math
 import tempfile
 from pathlib import Path
 
@@ -38,8 +39,16 @@ SWITCHED_OFF = {
                                         "heading_noise", "yaw_rate_noise",
                                         "velocity_noise", "sigma_u_min", "sigma_u_max",
                                         "sigma_v_min", "sigma_v_max")},
+    "controller.acceleration_inputs": False, "controller.force_inputs": False,
 }
 POSITIONS = ("plant.x", "plant.y", "plant.z")
+#: no filter: its outputs are the measurements (the accelerations: the accelerometers'),
+#: ARC told the sensors' own figures and not to take the filter's (absent) forces
+NO_FILTER = {"navigation.enabled": False}
+NO_FILTER_ARC = {"controller.position_noise": 0.05, "controller.depth_noise": 0.02,
+                 "controller.heading_noise": math.radians(1.0),
+                 "controller.yaw_rate_noise": math.radians(0.007) * 10.0,
+                 "controller.velocity_noise": 0.01, "controller.force_inputs": False}
 
 
 def test_the_system_files_are_what_auv_fmi_systems_writes():
@@ -82,32 +91,45 @@ def _with_c_twins(ssd: Path, name: str, keep: str | None = None) -> Path:
 @pytest.fixture(scope="module")
 def full_runs(paper_ssd):
     """The two realistic systems, 300 s, as `auv-fmi run` runs them, on the C twins of
-    their FMUs (LOS + PID has none: it stays the pythonfmu FMU): the figures of the
-    pythonfmu systems, which the twins reproduce within 1e-9 m
-    (tests/test_native_realistic.py), in a fraction of the time."""
-    lospid = _with_c_twins(paper_ssd.with_name("realistic_lospid.ssd"),
-                           "realistic_lospid_c.ssd")
-    return {"realistic": cosimulate(paper_ssd.with_name("realistic_native.ssd")),
-            "realistic_lospid": cosimulate(lospid)}
+    their FMUs (systems/realistic_native.ssd, systems/realistic_lospid_native.ssd): the
+    figures of the pythonfmu systems, which the twins reproduce within 1e-9 m
+    (tests/test_native_realistic.py, tests/test_native_lospid.py), in a fraction of the
+    time. And both without the filter (measurements straight in; ARC told the sensors'
+    figures and without the filter's forces)."""
+    arc, lospid = (paper_ssd.with_name(f"realistic{s}_native.ssd") for s in ("", "_lospid"))
+    return {"realistic": cosimulate(arc), "realistic_lospid": cosimulate(lospid),
+            "no_filter": cosimulate(arc, parameters=NO_FILTER | NO_FILTER_ARC),
+            "no_filter_lospid": cosimulate(lospid, parameters=NO_FILTER)}
 
 
 def test_realistic_keeps_the_figures_docs_realism_reports(full_runs):
     """docs/realism.md: ARC over [60, 300] s with the default sensor suite, the filter,
     0.2 s thrusters and the current. Targets met: depth within 0.03 m, every mean thrust
-    rate within 20 % of its limit per second, and better than LOS + PID on max and RMS.
-    Not met (docs/realism.md says why: the position estimate's own error, 9 mm per axis
-    from 0.05 m fixes at 5 Hz, is shared by both controllers): max 0.05 m, RMS 0.02 m and
-    RMS at most half LOS + PID's. The bounds on those are the measured 0.077 m, 0.0263 m
-    and 0.548, rounded up, so that a regression shows."""
+    rate within its bound (100 N/s, 40 N m/s, 100 N/s), RMS at most half LOS + PID's.
+    Not met (docs/realism.md says why: the estimate's own error, and what the filter's
+    noisy sway force and acceleration leave the yaw loop at 10 Hz behind 0.2 s
+    thrusters): max 0.05 m and RMS 0.02 m. The bounds on those are the measured 0.0603 m
+    and 0.0213 m, rounded up, so that a regression shows."""
     arc = tracking_metrics(full_runs["realistic"])
     los = tracking_metrics(full_runs["realistic_lospid"])
     assert arc["depth_max"] <= 0.03
-    for axis, limit in (("u", 500.0), ("r", 200.0), ("w", 500.0)):
-        assert arc[f"thrust_rate_{axis}"] <= 0.2 * limit, axis
-    assert arc["horizontal_max"] < los["horizontal_max"]
-    assert arc["horizontal_rms"] < los["horizontal_rms"]
-    assert arc["horizontal_max"] < 0.08 and arc["horizontal_rms"] < 0.027
-    assert arc["horizontal_rms"] < 0.56 * los["horizontal_rms"]
+    for axis, bound in (("u", 100.0), ("r", 40.0), ("w", 100.0)):
+        assert arc[f"thrust_rate_{axis}"] <= bound, axis
+    assert arc["horizontal_rms"] <= 0.5 * los["horizontal_rms"]
+    assert arc["horizontal_max"] < 0.062 and arc["horizontal_rms"] < 0.0215
+    assert arc["horizontal_max"] < 0.6 * los["horizontal_max"]
+
+
+def test_without_the_filter_arc_stays_ahead_of_los_pid(full_runs):
+    """Measurements straight into the controllers: ARC's max below LOS + PID's (0.076 m
+    against 0.175 m measured), its yaw moment far smoother (278 N m/s against 811); the
+    40 N m/s bound is missed (docs/realism.md: the DVL's 0.01 m/s steps at 5 Hz through
+    the sideslip fed back)."""
+    arc = tracking_metrics(full_runs["no_filter"])
+    los = tracking_metrics(full_runs["no_filter_lospid"])
+    assert arc["horizontal_max"] < 0.6 * los["horizontal_max"]
+    assert arc["thrust_rate_r"] < 0.5 * los["thrust_rate_r"]
+    assert arc["horizontal_max"] < 0.08 and arc["thrust_rate_r"] < 300.0
 
 
 def test_arccontroller_back_to_back_in_the_realistic_loop(paper_ssd, full_runs):

@@ -146,7 +146,7 @@ def test_the_sideslip_low_pass_keeps_the_zeros_stable(ratio):
     m_v, k_v = 230.0, 100.0
     m_u, a = ratio * m_v, k_v / m_v
     w = sideslip_weight(m_u, m_v, 0.15)
-    omega = sideslip_filter_bandwidth(m_u, m_v, k_v, 0.3, 0.5)
+    omega = sideslip_filter_bandwidth(m_u, m_v, k_v, 0.3, 0.5, w, 0.5)
     if ratio <= 1.0:
         assert omega == 0.5  # no zero to respect: the limit
     else:

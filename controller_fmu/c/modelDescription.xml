@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="ARCControllerC" guid="{563ec322-58d5-5348-85a3-d6b2d1f04b03}" generationTool="C against the FMI 2.0 headers (interface: auv_fmi.c_model)" variableNamingConvention="structured" description="ARC + backstepping trajectory tracking for an underactuated 4-DOF AUV, in C (same controller, ports and parameters as ARCController)" author="auv-fmi">
+<fmiModelDescription fmiVersion="2.0" modelName="ARCControllerC" guid="{b4fe33d3-f776-54cc-9f33-b46f25c43293}" generationTool="C against the FMI 2.0 headers (interface: auv_fmi.c_model)" variableNamingConvention="structured" description="ARC + backstepping trajectory tracking for an underactuated 4-DOF AUV, in C (same controller, ports and parameters as ARCController)" author="auv-fmi">
   <CoSimulation canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="ARCControllerC" canNotUseMemoryManagementFunctions="true">
     <SourceFiles>
       <File name="arccontroller.c"/>
@@ -65,6 +65,9 @@
     </Unit>
     <Unit name="rad/s">
       <BaseUnit rad="1" s="-1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit rad="1" s="-2"/>
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -193,337 +196,379 @@
     <ScalarVariable name="crab_filter_max" valueReference="37" description="bandwidth of the sideslip low-pass without such a zero [rad/s]" causality="parameter" variability="fixed">
       <Real start="0.5" unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="thrust_lag" valueReference="38" description="time constant of the thrusters' first-order lag; 0: instant thrust [s]" causality="parameter" variability="fixed">
+    <ScalarVariable name="crab_zero_damping" valueReference="38" description="least damping ratio of the linearised zeros from the yaw rate to the steered angle; bounds the sideslip low-pass [1]" causality="parameter" variability="fixed">
+      <Real start="0.5" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="munk_share" valueReference="39" description="share of tau_r_max that the Munk moment (m_u - m_v) u v may take in the approach stage, which bounds its speed; 0: no bound [1]" causality="parameter" variability="fixed">
+      <Real start="0.5" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust_lag" valueReference="40" description="time constant of the thrusters' first-order lag; 0: instant thrust [s]" causality="parameter" variability="fixed">
       <Real start="0" unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="input_delay" valueReference="39" description="delay of the measurements: sensor latency, one period under Jacobi [s]" causality="parameter" variability="fixed">
+    <ScalarVariable name="input_delay" valueReference="41" description="delay of the measurements: sensor latency, one period under Jacobi [s]" causality="parameter" variability="fixed">
       <Real start="0" unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="phase_budget" valueReference="40" description="phase that sampling, delay and thrust lag may take from each loop at its bandwidth; sets the bandwidth limit [rad]" causality="parameter" variability="fixed">
+    <ScalarVariable name="phase_budget" valueReference="42" description="phase that sampling, delay and thrust lag may take from each loop at its bandwidth; sets the bandwidth limit [rad]" causality="parameter" variability="fixed">
       <Real start="0.349" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="position_noise" valueReference="41" description="noise (1 sigma) of the x, y inputs; 0: exact [m]" causality="parameter" variability="fixed">
+    <ScalarVariable name="position_noise" valueReference="43" description="noise (1 sigma) of the x, y inputs; 0: exact [m]" causality="parameter" variability="fixed">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="depth_noise" valueReference="42" description="noise (1 sigma) of the z input; 0: exact [m]" causality="parameter" variability="fixed">
+    <ScalarVariable name="depth_noise" valueReference="44" description="noise (1 sigma) of the z input; 0: exact [m]" causality="parameter" variability="fixed">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="heading_noise" valueReference="43" description="noise (1 sigma) of the psi input; 0: exact [rad]" causality="parameter" variability="fixed">
+    <ScalarVariable name="heading_noise" valueReference="45" description="noise (1 sigma) of the psi input; 0: exact [rad]" causality="parameter" variability="fixed">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="yaw_rate_noise" valueReference="44" description="noise (1 sigma) of the r input; 0: exact [rad/s]" causality="parameter" variability="fixed">
+    <ScalarVariable name="yaw_rate_noise" valueReference="46" description="noise (1 sigma) of the r input; 0: exact [rad/s]" causality="parameter" variability="fixed">
       <Real start="0" unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="velocity_noise" valueReference="45" description="noise (1 sigma) of the u, v, w inputs; 0: exact [m/s]" causality="parameter" variability="fixed">
+    <ScalarVariable name="velocity_noise" valueReference="47" description="noise (1 sigma) of the u, v, w inputs; 0: exact [m/s]" causality="parameter" variability="fixed">
       <Real start="0" unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="m_u" valueReference="46" description="nominal surge mass, with added mass [kg]" causality="parameter" variability="fixed">
+    <ScalarVariable name="acceleration_inputs" valueReference="48" description="the inputs udot, vdot, rdot, wdot are connected (a navigation filter's estimates or the plant's accelerations): the sideslip rate and the velocities' conditioning use them; false: ignored" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="force_inputs" valueReference="49" description="the inputs f_u, f_v, f_r, f_w are connected (a navigation filter's unmodelled forces): the crab angle's sway force is f_v, and the forces beyond the adapted constant ones are fed forward in surge and heave; false: ignored" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="sideslip_rate_share" valueReference="50" description="share of the sideslip rate fed forward in the yaw-rate virtual control when acceleration_inputs (1: eqs (14), (20)) [1]" causality="parameter" variability="fixed">
+      <Real start="0.5" unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="force_filter" valueReference="51" description="bandwidth of the low-pass on the sway force of the crab angle when acceleration_inputs [rad/s]" causality="parameter" variability="fixed">
+      <Real start="0.5" unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_u" valueReference="52" description="nominal surge mass, with added mass [kg]" causality="parameter" variability="fixed">
       <Real start="215" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="m_v" valueReference="47" description="nominal sway mass, with added mass [kg]" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_v" valueReference="53" description="nominal sway mass, with added mass [kg]" causality="parameter" variability="fixed">
       <Real start="265" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="m_r" valueReference="48" description="nominal yaw inertia, with added inertia [kg m2]" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_r" valueReference="54" description="nominal yaw inertia, with added inertia [kg m2]" causality="parameter" variability="fixed">
       <Real start="80" unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="m_w" valueReference="49" description="nominal heave mass, with added mass [kg]" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_w" valueReference="55" description="nominal heave mass, with added mass [kg]" causality="parameter" variability="fixed">
       <Real start="265" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="W" valueReference="50" description="nominal net weight, z down [N]" causality="parameter" variability="fixed">
+    <ScalarVariable name="W" valueReference="56" description="nominal net weight, z down [N]" causality="parameter" variability="fixed">
       <Real start="-5" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="k_u" valueReference="51" description="known linear surge damping [N s/m]" causality="parameter" variability="fixed">
+    <ScalarVariable name="k_u" valueReference="57" description="known linear surge damping [N s/m]" causality="parameter" variability="fixed">
       <Real start="70" unit="N.s/m"/>
     </ScalarVariable>
-    <ScalarVariable name="k_uu" valueReference="52" description="known quadratic surge damping [N s2/m2]" causality="parameter" variability="fixed">
+    <ScalarVariable name="k_uu" valueReference="58" description="known quadratic surge damping [N s2/m2]" causality="parameter" variability="fixed">
       <Real start="100" unit="N.s2/m2"/>
     </ScalarVariable>
-    <ScalarVariable name="k_v" valueReference="53" description="known linear sway damping [N s/m]" causality="parameter" variability="fixed">
+    <ScalarVariable name="k_v" valueReference="59" description="known linear sway damping [N s/m]" causality="parameter" variability="fixed">
       <Real start="100" unit="N.s/m"/>
     </ScalarVariable>
-    <ScalarVariable name="k_vv" valueReference="54" description="known quadratic sway damping [N s2/m2]" causality="parameter" variability="fixed">
+    <ScalarVariable name="k_vv" valueReference="60" description="known quadratic sway damping [N s2/m2]" causality="parameter" variability="fixed">
       <Real start="200" unit="N.s2/m2"/>
     </ScalarVariable>
-    <ScalarVariable name="k_r" valueReference="55" description="known linear yaw damping [N m s/rad]" causality="parameter" variability="fixed">
+    <ScalarVariable name="k_r" valueReference="61" description="known linear yaw damping [N m s/rad]" causality="parameter" variability="fixed">
       <Real start="100" unit="N.m.s/rad"/>
     </ScalarVariable>
-    <ScalarVariable name="k_rr" valueReference="56" description="known quadratic yaw damping [N m s2/rad2]" causality="parameter" variability="fixed">
+    <ScalarVariable name="k_rr" valueReference="62" description="known quadratic yaw damping [N m s2/rad2]" causality="parameter" variability="fixed">
       <Real start="100" unit="N.m.s2/rad2"/>
     </ScalarVariable>
-    <ScalarVariable name="k_w" valueReference="57" description="known linear heave damping [N s/m]" causality="parameter" variability="fixed">
+    <ScalarVariable name="k_w" valueReference="63" description="known linear heave damping [N s/m]" causality="parameter" variability="fixed">
       <Real start="100" unit="N.s/m"/>
     </ScalarVariable>
-    <ScalarVariable name="k_ww" valueReference="58" description="known quadratic heave damping [N s2/m2]" causality="parameter" variability="fixed">
+    <ScalarVariable name="k_ww" valueReference="64" description="known quadratic heave damping [N s2/m2]" causality="parameter" variability="fixed">
       <Real start="200" unit="N.s2/m2"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_u_max" valueReference="59" description="surge thrust limit [N]" causality="parameter" variability="fixed">
+    <ScalarVariable name="tau_u_max" valueReference="65" description="surge thrust limit [N]" causality="parameter" variability="fixed">
       <Real start="500" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_r_max" valueReference="60" description="yaw moment limit [N m]" causality="parameter" variability="fixed">
+    <ScalarVariable name="tau_r_max" valueReference="66" description="yaw moment limit [N m]" causality="parameter" variability="fixed">
       <Real start="200" unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_w_max" valueReference="61" description="heave thrust limit [N]" causality="parameter" variability="fixed">
+    <ScalarVariable name="tau_w_max" valueReference="67" description="heave thrust limit [N]" causality="parameter" variability="fixed">
       <Real start="500" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="adaptation" valueReference="62" description="run the RLS adaptation (false freezes theta_hat)" causality="parameter" variability="fixed">
+    <ScalarVariable name="adaptation" valueReference="68" description="run the RLS adaptation (false freezes theta_hat)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="robust" valueReference="63" description="use the robust term tau_is2" causality="parameter" variability="fixed">
+    <ScalarVariable name="robust" valueReference="69" description="use the robust term tau_is2" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="cross_track" valueReference="64" description="add the line-of-sight cross-track term (false: the paper as printed)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cross_track" valueReference="70" description="add the line-of-sight cross-track term (false: the paper as printed)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="crab_compensation" valueReference="65" description="steer the heading with the crab angle compensated (false: the paper's course law through r)" causality="parameter" variability="fixed">
+    <ScalarVariable name="crab_compensation" valueReference="71" description="steer the heading with the crab angle compensated (false: the paper's course law through r)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="m_u_hat0" valueReference="66" description="initial estimate of m_u [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_u_hat0" valueReference="72" description="initial estimate of m_u [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="m_u_min" valueReference="67" description="lower bound of m_u [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_u_min" valueReference="73" description="lower bound of m_u [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="m_u_max" valueReference="68" description="upper bound of m_u [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_u_max" valueReference="74" description="upper bound of m_u [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="Gamma0_m_u" valueReference="69" description="initial RLS covariance entry for m_u [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="Gamma0_m_u" valueReference="75" description="initial RLS covariance entry for m_u [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="m_v_hat0" valueReference="70" description="initial estimate of m_v [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_v_hat0" valueReference="76" description="initial estimate of m_v [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="m_v_min" valueReference="71" description="lower bound of m_v [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_v_min" valueReference="77" description="lower bound of m_v [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="m_v_max" valueReference="72" description="upper bound of m_v [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_v_max" valueReference="78" description="upper bound of m_v [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="Gamma0_m_v" valueReference="73" description="initial RLS covariance entry for m_v [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="Gamma0_m_v" valueReference="79" description="initial RLS covariance entry for m_v [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="m_r_hat0" valueReference="74" description="initial estimate of m_r [kg m2]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_r_hat0" valueReference="80" description="initial estimate of m_r [kg m2]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="m_r_min" valueReference="75" description="lower bound of m_r [kg m2]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_r_min" valueReference="81" description="lower bound of m_r [kg m2]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="m_r_max" valueReference="76" description="upper bound of m_r [kg m2]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_r_max" valueReference="82" description="upper bound of m_r [kg m2]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="Gamma0_m_r" valueReference="77" description="initial RLS covariance entry for m_r [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="Gamma0_m_r" valueReference="83" description="initial RLS covariance entry for m_r [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="m_w_hat0" valueReference="78" description="initial estimate of m_w [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_w_hat0" valueReference="84" description="initial estimate of m_w [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="m_w_min" valueReference="79" description="lower bound of m_w [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_w_min" valueReference="85" description="lower bound of m_w [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="m_w_max" valueReference="80" description="upper bound of m_w [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_w_max" valueReference="86" description="upper bound of m_w [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="Gamma0_m_w" valueReference="81" description="initial RLS covariance entry for m_w [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="Gamma0_m_w" valueReference="87" description="initial RLS covariance entry for m_w [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="W_hat0" valueReference="82" description="initial estimate of W [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="W_hat0" valueReference="88" description="initial estimate of W [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="W_min" valueReference="83" description="lower bound of W [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="W_min" valueReference="89" description="lower bound of W [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="W_max" valueReference="84" description="upper bound of W [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="W_max" valueReference="90" description="upper bound of W [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="Gamma0_W" valueReference="85" description="initial RLS covariance entry for W [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="Gamma0_W" valueReference="91" description="initial RLS covariance entry for W [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_u_hat0" valueReference="86" description="initial estimate of sigma_u [N]" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_u_hat0" valueReference="92" description="initial estimate of sigma_u [N]" causality="parameter" variability="fixed">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_u_min" valueReference="87" description="lower bound of sigma_u [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_u_min" valueReference="93" description="lower bound of sigma_u [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_u_max" valueReference="88" description="upper bound of sigma_u [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_u_max" valueReference="94" description="upper bound of sigma_u [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="Gamma0_sigma_u" valueReference="89" description="initial RLS covariance entry for sigma_u [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="Gamma0_sigma_u" valueReference="95" description="initial RLS covariance entry for sigma_u [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_v_hat0" valueReference="90" description="initial estimate of sigma_v [N]" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_v_hat0" valueReference="96" description="initial estimate of sigma_v [N]" causality="parameter" variability="fixed">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_v_min" valueReference="91" description="lower bound of sigma_v [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_v_min" valueReference="97" description="lower bound of sigma_v [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_v_max" valueReference="92" description="upper bound of sigma_v [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_v_max" valueReference="98" description="upper bound of sigma_v [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="Gamma0_sigma_v" valueReference="93" description="initial RLS covariance entry for sigma_v [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="Gamma0_sigma_v" valueReference="99" description="initial RLS covariance entry for sigma_v [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_r_hat0" valueReference="94" description="initial estimate of sigma_r [N m]" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_r_hat0" valueReference="100" description="initial estimate of sigma_r [N m]" causality="parameter" variability="fixed">
       <Real start="0" unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_r_min" valueReference="95" description="lower bound of sigma_r [N m]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_r_min" valueReference="101" description="lower bound of sigma_r [N m]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_r_max" valueReference="96" description="upper bound of sigma_r [N m]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_r_max" valueReference="102" description="upper bound of sigma_r [N m]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="Gamma0_sigma_r" valueReference="97" description="initial RLS covariance entry for sigma_r [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="Gamma0_sigma_r" valueReference="103" description="initial RLS covariance entry for sigma_r [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_w_hat0" valueReference="98" description="initial estimate of sigma_w [N]" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_w_hat0" valueReference="104" description="initial estimate of sigma_w [N]" causality="parameter" variability="fixed">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_w_min" valueReference="99" description="lower bound of sigma_w [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_w_min" valueReference="105" description="lower bound of sigma_w [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_w_max" valueReference="100" description="upper bound of sigma_w [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_w_max" valueReference="106" description="upper bound of sigma_w [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="Gamma0_sigma_w" valueReference="101" description="initial RLS covariance entry for sigma_w [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="Gamma0_sigma_w" valueReference="107" description="initial RLS covariance entry for sigma_w [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="x" valueReference="102" description="plant x [m]" causality="input" variability="continuous">
+    <ScalarVariable name="x" valueReference="108" description="plant x [m]" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="y" valueReference="103" description="plant y [m]" causality="input" variability="continuous">
+    <ScalarVariable name="y" valueReference="109" description="plant y [m]" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="z" valueReference="104" description="plant depth, down [m]" causality="input" variability="continuous">
+    <ScalarVariable name="z" valueReference="110" description="plant depth, down [m]" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="psi" valueReference="105" description="plant heading [rad]" causality="input" variability="continuous">
+    <ScalarVariable name="psi" valueReference="111" description="plant heading [rad]" causality="input" variability="continuous">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="u" valueReference="106" description="plant surge velocity [m/s]" causality="input" variability="continuous">
+    <ScalarVariable name="u" valueReference="112" description="plant surge velocity [m/s]" causality="input" variability="continuous">
       <Real start="0" unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="v" valueReference="107" description="plant sway velocity [m/s]" causality="input" variability="continuous">
+    <ScalarVariable name="v" valueReference="113" description="plant sway velocity [m/s]" causality="input" variability="continuous">
       <Real start="0" unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="r" valueReference="108" description="plant yaw rate [rad/s]" causality="input" variability="continuous">
+    <ScalarVariable name="r" valueReference="114" description="plant yaw rate [rad/s]" causality="input" variability="continuous">
       <Real start="0" unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="w" valueReference="109" description="plant heave velocity [m/s]" causality="input" variability="continuous">
+    <ScalarVariable name="w" valueReference="115" description="plant heave velocity [m/s]" causality="input" variability="continuous">
       <Real start="0" unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="x_d" valueReference="110" description="reference x_d [m]" causality="input" variability="continuous">
+    <ScalarVariable name="x_d" valueReference="116" description="reference x_d [m]" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="y_d" valueReference="111" description="reference y_d [m]" causality="input" variability="continuous">
+    <ScalarVariable name="y_d" valueReference="117" description="reference y_d [m]" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="z_d" valueReference="112" description="reference z_d [m]" causality="input" variability="continuous">
+    <ScalarVariable name="z_d" valueReference="118" description="reference z_d [m]" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dx_d" valueReference="113" description="reference dx_d [m/s]" causality="input" variability="continuous">
+    <ScalarVariable name="dx_d" valueReference="119" description="reference dx_d [m/s]" causality="input" variability="continuous">
       <Real start="0" unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="dy_d" valueReference="114" description="reference dy_d [m/s]" causality="input" variability="continuous">
+    <ScalarVariable name="dy_d" valueReference="120" description="reference dy_d [m/s]" causality="input" variability="continuous">
       <Real start="0" unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="dz_d" valueReference="115" description="reference dz_d [m/s]" causality="input" variability="continuous">
+    <ScalarVariable name="dz_d" valueReference="121" description="reference dz_d [m/s]" causality="input" variability="continuous">
       <Real start="0" unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="ddx_d" valueReference="116" description="reference ddx_d [m/s2]" causality="input" variability="continuous">
+    <ScalarVariable name="ddx_d" valueReference="122" description="reference ddx_d [m/s2]" causality="input" variability="continuous">
       <Real start="0" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="ddy_d" valueReference="117" description="reference ddy_d [m/s2]" causality="input" variability="continuous">
+    <ScalarVariable name="ddy_d" valueReference="123" description="reference ddy_d [m/s2]" causality="input" variability="continuous">
       <Real start="0" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="ddz_d" valueReference="118" description="reference ddz_d [m/s2]" causality="input" variability="continuous">
+    <ScalarVariable name="ddz_d" valueReference="124" description="reference ddz_d [m/s2]" causality="input" variability="continuous">
       <Real start="0" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="dddx_d" valueReference="119" description="reference dddx_d [m/s3]" causality="input" variability="continuous">
+    <ScalarVariable name="dddx_d" valueReference="125" description="reference dddx_d [m/s3]" causality="input" variability="continuous">
       <Real start="0" unit="m/s3"/>
     </ScalarVariable>
-    <ScalarVariable name="dddy_d" valueReference="120" description="reference dddy_d [m/s3]" causality="input" variability="continuous">
+    <ScalarVariable name="dddy_d" valueReference="126" description="reference dddy_d [m/s3]" causality="input" variability="continuous">
       <Real start="0" unit="m/s3"/>
     </ScalarVariable>
-    <ScalarVariable name="dddz_d" valueReference="121" description="reference dddz_d [m/s3]" causality="input" variability="continuous">
+    <ScalarVariable name="dddz_d" valueReference="127" description="reference dddz_d [m/s3]" causality="input" variability="continuous">
       <Real start="0" unit="m/s3"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_u" valueReference="122" description="surge thrust, after the limit [N]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="udot" valueReference="128" description="surge acceleration, used if acceleration_inputs [m/s2]" causality="input" variability="continuous">
+      <Real start="0" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="vdot" valueReference="129" description="sway acceleration, used if acceleration_inputs [m/s2]" causality="input" variability="continuous">
+      <Real start="0" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rdot" valueReference="130" description="yaw acceleration, used if acceleration_inputs [rad/s2]" causality="input" variability="continuous">
+      <Real start="0" unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="wdot" valueReference="131" description="heave acceleration, used if acceleration_inputs [m/s2]" causality="input" variability="continuous">
+      <Real start="0" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_u" valueReference="132" description="unmodelled surge force (a navigation filter's), used if force_inputs [N]" causality="input" variability="continuous">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_r" valueReference="123" description="yaw moment, after the limit [N m]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="f_v" valueReference="133" description="unmodelled sway force (a navigation filter's), used if force_inputs [N]" causality="input" variability="continuous">
+      <Real start="0" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_r" valueReference="134" description="unmodelled yaw moment (a navigation filter's), used if force_inputs [N m]" causality="input" variability="continuous">
       <Real start="0" unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_w" valueReference="124" description="heave thrust, after the limit [N]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="f_w" valueReference="135" description="unmodelled heave force (a navigation filter's), used if force_inputs [N]" causality="input" variability="continuous">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="m_u_hat" valueReference="125" description="estimate of m_u [kg]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="tau_u" valueReference="136" description="surge thrust, after the limit [N]" causality="output" variability="continuous" initial="exact">
+      <Real start="0" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_r" valueReference="137" description="yaw moment, after the limit [N m]" causality="output" variability="continuous" initial="exact">
+      <Real start="0" unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_w" valueReference="138" description="heave thrust, after the limit [N]" causality="output" variability="continuous" initial="exact">
+      <Real start="0" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_u_hat" valueReference="139" description="estimate of m_u [kg]" causality="output" variability="continuous" initial="exact">
       <Real start="150.5" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="m_v_hat" valueReference="126" description="estimate of m_v [kg]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="m_v_hat" valueReference="140" description="estimate of m_v [kg]" causality="output" variability="continuous" initial="exact">
       <Real start="185.5" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="m_r_hat" valueReference="127" description="estimate of m_r [kg m2]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="m_r_hat" valueReference="141" description="estimate of m_r [kg m2]" causality="output" variability="continuous" initial="exact">
       <Real start="56" unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="m_w_hat" valueReference="128" description="estimate of m_w [kg]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="m_w_hat" valueReference="142" description="estimate of m_w [kg]" causality="output" variability="continuous" initial="exact">
       <Real start="185.5" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="W_hat" valueReference="129" description="estimate of W [N]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="W_hat" valueReference="143" description="estimate of W [N]" causality="output" variability="continuous" initial="exact">
       <Real start="-5" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_u_hat" valueReference="130" description="estimate of sigma_u [N]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="sigma_u_hat" valueReference="144" description="estimate of sigma_u [N]" causality="output" variability="continuous" initial="exact">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_v_hat" valueReference="131" description="estimate of sigma_v [N]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="sigma_v_hat" valueReference="145" description="estimate of sigma_v [N]" causality="output" variability="continuous" initial="exact">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_r_hat" valueReference="132" description="estimate of sigma_r [N m]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="sigma_r_hat" valueReference="146" description="estimate of sigma_r [N m]" causality="output" variability="continuous" initial="exact">
       <Real start="0" unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_w_hat" valueReference="133" description="estimate of sigma_w [N]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="sigma_w_hat" valueReference="147" description="estimate of sigma_w [N]" causality="output" variability="continuous" initial="exact">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="stage" valueReference="134" description="soft-switch weight: 1 approaching, 0 tracking [1]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="stage" valueReference="148" description="soft-switch weight: 1 approaching, 0 tracking [1]" causality="output" variability="continuous" initial="exact">
       <Real start="1" unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="rho_e" valueReference="135" description="distance error rho_e, blended eqs (5), (8) [m]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="rho_e" valueReference="149" description="distance error rho_e, blended eqs (5), (8) [m]" causality="output" variability="continuous" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma_e" valueReference="136" description="course error gamma_e, blended eqs (6), (9) [rad]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="gamma_e" valueReference="150" description="course error gamma_e, blended eqs (6), (9) [rad]" causality="output" variability="continuous" initial="exact">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="z_e" valueReference="137" description="depth error z_e, eq (7) [m]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="z_e" valueReference="151" description="depth error z_e, eq (7) [m]" causality="output" variability="continuous" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="e_u" valueReference="138" description="surge speed error, eq (10) [m/s]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="e_u" valueReference="152" description="surge speed error, eq (10) [m/s]" causality="output" variability="continuous" initial="exact">
       <Real start="0" unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="e_r" valueReference="139" description="yaw-rate error, eq (11) [rad/s]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="e_r" valueReference="153" description="yaw-rate error, eq (11) [rad/s]" causality="output" variability="continuous" initial="exact">
       <Real start="0" unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="e_w" valueReference="140" description="heave speed error, eq (12) [m/s]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="e_w" valueReference="154" description="heave speed error, eq (12) [m/s]" causality="output" variability="continuous" initial="exact">
       <Real start="0" unit="m/s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="123"/>
-      <Unknown index="124"/>
-      <Unknown index="125"/>
-      <Unknown index="126"/>
-      <Unknown index="127"/>
-      <Unknown index="128"/>
-      <Unknown index="129"/>
-      <Unknown index="130"/>
-      <Unknown index="131"/>
-      <Unknown index="132"/>
-      <Unknown index="133"/>
-      <Unknown index="134"/>
-      <Unknown index="135"/>
-      <Unknown index="136"/>
       <Unknown index="137"/>
       <Unknown index="138"/>
       <Unknown index="139"/>
       <Unknown index="140"/>
       <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
     </Outputs>
   </ModelStructure>
 </fmiModelDescription>

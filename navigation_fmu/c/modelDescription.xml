@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="NavigationFilterC" guid="{aa39589a-47f7-5fb1-a943-cb86bc901dfe}" generationTool="C against the FMI 2.0 headers (interface: auv_fmi.c_model)" variableNamingConvention="structured" description="Navigation filter: EKF fusing position fix, depth, heading, gyro, DVL and accelerometers with the vehicle model, in C (same as NavigationFilter)" author="auv-fmi">
+<fmiModelDescription fmiVersion="2.0" modelName="NavigationFilterC" guid="{b295cb89-3636-54b2-8710-39b4a5a811d7}" generationTool="C against the FMI 2.0 headers (interface: auv_fmi.c_model)" variableNamingConvention="structured" description="Navigation filter: EKF fusing position fix, depth, heading, gyro, DVL and accelerometers with the vehicle model, in C (same as NavigationFilter)" author="auv-fmi">
   <CoSimulation canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="NavigationFilterC" canNotUseMemoryManagementFunctions="true">
     <SourceFiles>
       <File name="navigationfilter.c"/>
@@ -47,6 +47,9 @@
     </Unit>
     <Unit name="rad/s">
       <BaseUnit rad="1" s="-1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit rad="1" s="-2"/>
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -268,6 +271,42 @@
     <ScalarVariable name="f_w" valueReference="68" description="estimated unmodelled heave force [N]" causality="output" variability="continuous" initial="exact">
       <Real start="0" unit="N"/>
     </ScalarVariable>
+    <ScalarVariable name="udot" valueReference="69" description="estimated surge acceleration, eqs (3)-(4) at the estimate [m/s2]" causality="output" variability="continuous" initial="exact">
+      <Real start="0" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="vdot" valueReference="70" description="estimated sway acceleration, eqs (3)-(4) at the estimate [m/s2]" causality="output" variability="continuous" initial="exact">
+      <Real start="0" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rdot" valueReference="71" description="estimated yaw acceleration, eqs (3)-(4) at the estimate [rad/s2]" causality="output" variability="continuous" initial="exact">
+      <Real start="0" unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="wdot" valueReference="72" description="estimated heave acceleration, eqs (3)-(4) at the estimate [m/s2]" causality="output" variability="continuous" initial="exact">
+      <Real start="0" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="sd_udot" valueReference="73" description="standard deviation of the udot estimate [m/s2]" causality="output" variability="continuous" initial="exact">
+      <Real start="0" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="sd_vdot" valueReference="74" description="standard deviation of the vdot estimate [m/s2]" causality="output" variability="continuous" initial="exact">
+      <Real start="0" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="sd_rdot" valueReference="75" description="standard deviation of the rdot estimate [rad/s2]" causality="output" variability="continuous" initial="exact">
+      <Real start="0" unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="sd_wdot" valueReference="76" description="standard deviation of the wdot estimate [m/s2]" causality="output" variability="continuous" initial="exact">
+      <Real start="0" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="sd_f_u" valueReference="77" description="standard deviation of the f_u estimate [N]" causality="output" variability="continuous" initial="exact">
+      <Real start="0" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="sd_f_v" valueReference="78" description="standard deviation of the f_v estimate [N]" causality="output" variability="continuous" initial="exact">
+      <Real start="0" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="sd_f_r" valueReference="79" description="standard deviation of the f_r estimate [N m]" causality="output" variability="continuous" initial="exact">
+      <Real start="0" unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="sd_f_w" valueReference="80" description="standard deviation of the f_w estimate [N]" causality="output" variability="continuous" initial="exact">
+      <Real start="0" unit="N"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -292,6 +331,18 @@
       <Unknown index="67"/>
       <Unknown index="68"/>
       <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
     </Outputs>
   </ModelStructure>
 </fmiModelDescription>

@@ -69,6 +69,30 @@ static double sideslip(double u, double v, double speed_scale)
     return atan2(weight * v * inv_speed, weight * u * inv_speed + (1.0 - weight));
 }
 
+/* the rate of the regularised sideslip for the accelerations udot, vdot: its exact
+ * derivative (chain rule through the blend of the unit vector of (u, v) with the body x
+ * axis), no difference quotient */
+static double sideslip_rate(double u, double v, double udot, double vdot, double speed_scale)
+{
+    double u2, n2, n, s2, weight, dweight, cu, cv, dcu, dcv, X, Y, dX, dY;
+    if (u <= 0.0) return 0.0;
+    u2 = u * u;
+    s2 = speed_scale * speed_scale;
+    n2 = u2 + v * v;
+    n = sqrt(n2);
+    weight = u2 / (u2 + s2);
+    dweight = 2.0 * u * s2 / ((u2 + s2) * (u2 + s2)) * udot;
+    cu = u / n;
+    cv = v / n;
+    dcu = (v * v * udot - u * v * vdot) / (n2 * n);
+    dcv = (u2 * vdot - u * v * udot) / (n2 * n);
+    X = weight * cu + (1.0 - weight);
+    Y = weight * cv;
+    dX = dweight * (cu - 1.0) + weight * dcu;
+    dY = dweight * cv + weight * dcv;
+    return (X * dY - Y * dX) / (X * X + Y * Y);
+}
+
 static double soft_switch(double distance, double switch_distance)
 {
     double ratio = distance / switch_distance;
@@ -129,10 +153,28 @@ static double alos_rate(double e_c, double lookahead, double gain)
 }
 
 static double sideslip_filter_bandwidth(double m_u, double m_v, double k_v, double share,
-                                        double limit)
+                                        double limit, double weight, double damping)
 {
-    if (m_u <= m_v) return limit;
-    return py_min(limit, share * k_v / m_v / (m_u / m_v - 1.0));
+    double mu = m_u / m_v, a = k_v / m_v, omega, lead, b, x;
+    omega = m_u <= m_v ? limit : py_min(limit, share * a / (mu - 1.0));
+    /* the largest such omega with the zeros lead s^2 + (a + omega (1 - mu)) s + a omega
+     * damped at least `damping` */
+    lead = (1.0 - weight * mu) * a;
+    if (a + (1.0 - mu) * omega >= 2.0 * damping * sqrt(lead * omega)) return omega;
+    b = 2.0 * damping * sqrt(lead);
+    x = 2.0 * a / (b + sqrt(b * b - 4.0 * (1.0 - mu) * a));
+    return py_min(omega, x * x);
+}
+
+/* the look-ahead with the measured sideslip fed back (course_lookahead) */
+#define LOOKAHEAD_LOW 0.5
+#define LOOKAHEAD_HIGH 1.5
+#define LOOKAHEAD_SLOPE 2.5
+#define LOOKAHEAD_RATIO 0.8
+static double course_lookahead(double lookahead, double m_u, double m_v)
+{
+    double scale = LOOKAHEAD_LOW + LOOKAHEAD_SLOPE * (m_u / m_v - LOOKAHEAD_RATIO);
+    return lookahead * py_min(py_max(scale, LOOKAHEAD_LOW), LOOKAHEAD_HIGH);
 }
 
 static double sideslip_weight(double m_u, double m_v, double authority)
@@ -419,7 +461,7 @@ static LoopDesign loop_design(const double *p, double period)
     a = p[V_k_v] / p[V_m_v]; /* the sway pole at v = 0 */
     d.course_authority = py_min(1.0, py_max(p[V_course_authority],
                                             AUTHORITY_MARGIN * a / d.omega_max));
-    d.heading_law = p[V_velocity_noise] > 0.0;
+    d.heading_law = p[V_velocity_noise] > 0.0 && p[V_acceleration_inputs] == 0.0;
     d.crab_filter_max = p[V_crab_filter_max];
     if (d.heading_law)
         d.crab_filter_max = py_max(d.crab_filter_max, 2.0 * d.lam[1] * d.omega_n[1]);
@@ -480,8 +522,10 @@ static double correct(double predicted, double measured, double gain)
     return gain == 1.0 ? measured : predicted + gain * (measured - predicted);
 }
 
-/* the conditioned state for the guidance (s measured, dt since the last sample) */
-static void conditioning_update(Conditioning *c, const double *s, double dt, double *out)
+/* the conditioned state for the guidance (s measured, dt since the last sample; acc: the
+ * accelerations udot, vdot, wdot that predict the velocities, or NULL) */
+static void conditioning_update(Conditioning *c, const double *s, const double *acc, double dt,
+                                double *out)
 {
     double x = s[0], y = s[1], z = s[2], psi = s[3], u = s[4], v = s[5], r = s[6], w = s[7];
     double cx, cy, cz, cpsi, cu, cv, cw, co, sn, px, py, pz, ppsi, psi_c;
@@ -506,6 +550,11 @@ static void conditioning_update(Conditioning *c, const double *s, double dt, dou
     c->state[1] = correct(py, y, c->k_pos);
     c->state[2] = correct(pz, z, c->k_depth);
     c->state[3] = psi_c;
+    if (acc) { /* the velocities predicted with the accelerations: no lag */
+        cu = cu + dt * acc[0];
+        cv = cv + dt * acc[1];
+        cw = cw + dt * acc[2];
+    }
     c->state[4] = correct(cu, u, c->k_nu[0]);
     c->state[5] = correct(cv, v, c->k_nu[1]);
     c->state[6] = r;
@@ -528,6 +577,7 @@ typedef struct {
     int has_signals, has_time;
     double time, beta; /* time and sideslip of the previous sample */
     double weight, beta_ff, beta_lp, beta_i, beta_i_rate; /* crab angle, controller_fmu.crab */
+    double f_v_lp; /* the low-passed sway force (acceleration inputs) */
     double applied[3]; /* thrust held since the previous sample */
 } ARCCore;
 
@@ -538,6 +588,8 @@ typedef struct {
 /* the controller's outputs, in the order of the variables tau_u ... e_w */
 enum { O_TAU_U, O_TAU_R, O_TAU_W, O_THETA, O_STAGE = O_THETA + N_THETA, O_RHO_E, O_GAMMA_E,
        O_Z_E, O_E_U, O_E_R, O_E_W, N_OUTPUTS };
+/* the optional inputs udot, vdot, rdot, wdot, f_u, f_v, f_r, f_w (ESTIMATE_INPUTS) */
+enum { E_UDOT, E_VDOT, E_RDOT, E_WDOT, E_F_U, E_F_V, E_F_R, E_F_W };
 
 static void arc_init(ARCCore *core, const double *p, double *out)
 {
@@ -571,11 +623,32 @@ static void arc_configure(ARCCore *core, double period)
     core->configured = 1;
 }
 
+/* the look-ahead in use with the acceleration inputs (lookahead) */
+static double lookahead_now(const ARCCore *core)
+{
+    return course_lookahead(core->p[V_lookahead], core->rls.theta[TH_M_U],
+                            core->rls.theta[TH_M_V]);
+}
+
+/* the upper bound of alpha_u: alpha_u_max, and in the approach stage (weight sigma) the
+ * speed at which the Munk moment |m_u - m_v| u |v| of the estimated masses and the sway v
+ * takes munk_share of tau_r_max (approach_speed_limit) */
+static double approach_speed_limit(const ARCCore *core, double v, double sigma)
+{
+    const double *p = core->p;
+    double moment = p[V_munk_share] * p[V_tau_r_max];
+    double arm = fabs(core->rls.theta[TH_M_U] - core->rls.theta[TH_M_V]) * fabs(v);
+    if (moment <= 0.0 || sigma <= 0.0 || arm * p[V_alpha_u_max] <= moment)
+        return p[V_alpha_u_max];
+    return sigma * (moment / arm) + (1.0 - sigma) * p[V_alpha_u_max];
+}
+
 /* errors (5)-(9) and virtual controls (13)-(15), (19)-(20), blended by the soft switch;
- * steered angle psi + w beta + (1 - w) beta_hat (controller_fmu.crab) */
+ * steered angle psi + w beta + (1 - w) beta_hat (controller_fmu.crab); trim (the ALOS
+ * integral and its rate apart from beta_hat) with the acceleration inputs, else NULL */
 static Objectives objectives(const ARCCore *core, const double *s, const double *ref,
                              double betadot, double beta_hat, double beta_hat_rate,
-                             double weight)
+                             double weight, const double *trim)
 {
     const double *p = core->p;
     Objectives o;
@@ -589,8 +662,9 @@ static Objectives objectives(const ARCCore *core, const double *s, const double 
     double beta = sideslip(u, v, p[V_speed_scale]);
     double course = psi + beta; /* (6), (9) */
     double xdot_ew = u * c - v * sn - dx_d, ydot_ew = u * sn + v * c - dy_d; /* eq (1) */
+    double lookahead = trim ? lookahead_now(core) : p[V_lookahead];
     double rho_a, los, los_rate, alpha_u_a, path, path_rate, course_t, course_t_rate;
-    double cp, sp, e_c, alpha_u_t, sigma, course_d, course_d_rate, gamma_e, z_e;
+    double cp, sp, e_c, alpha_u_t, sigma, course_d, course_d_rate, gamma_e, z_e, alpha_r;
 
     /* approaching stage: (5), (6), (13), (14) */
     rho_a = -distance;
@@ -609,9 +683,9 @@ static Objectives objectives(const ARCCore *core, const double *s, const double 
     e_c = -sp * x_ew + cp * y_ew;
     if (p[V_cross_track] != 0.0) { /* chi_T = chi_path - atan(e_c / Delta) */
         double e_c_rate = -path_rate * (cp * x_ew + sp * y_ew) - sp * xdot_ew + cp * ydot_ew;
-        double ratio = e_c / p[V_lookahead];
+        double ratio = e_c / lookahead;
         course_t = path - atan(ratio);
-        course_t_rate = path_rate - e_c_rate / p[V_lookahead] / (1.0 + ratio * ratio);
+        course_t_rate = path_rate - e_c_rate / lookahead / (1.0 + ratio * ratio);
     }
     alpha_u_t = -r * y_eb + dx_d * c + dy_d * sn - p[V_k_rho] * x_eb;
 
@@ -619,7 +693,16 @@ static Objectives objectives(const ARCCore *core, const double *s, const double 
     sigma = soft_switch(distance, p[V_switch_distance]);
     course_d = blend_angles(sigma, los, course_t);
     course_d_rate = sigma * los_rate + (1.0 - sigma) * course_t_rate;
-    gamma_e = wrap(psi + weight * beta + (1.0 - weight) * beta_hat - course_d);
+    if (!trim) {
+        gamma_e = wrap(psi + weight * beta + (1.0 - weight) * beta_hat - course_d);
+        alpha_r = -weight * betadot - (1.0 - weight) * beta_hat_rate + course_d_rate
+                  - p[V_k_gamma] * gamma_e;
+    } else { /* the real-loop form (docs/controller.md, "The controller behind a filter") */
+        gamma_e = wrap(psi + weight * beta + (1.0 - weight) * beta_hat + trim[0] - course_d);
+        alpha_r = -weight * p[V_sideslip_rate_share] * betadot
+                  - (1.0 - weight) * beta_hat_rate - trim[1] + course_d_rate
+                  - p[V_k_gamma] * gamma_e;
+    }
     z_e = z - z_d; /* (7) */
     o.stage = sigma;
     o.rho_e = sigma * rho_a + (1.0 - sigma) * x_eb;
@@ -627,33 +710,52 @@ static Objectives objectives(const ARCCore *core, const double *s, const double 
     o.z_e = z_e;
     o.x_eb = x_eb;
     o.alpha_u = clamp(sigma * alpha_u_a + (1.0 - sigma) * alpha_u_t, p[V_alpha_u_min],
-                      p[V_alpha_u_max]);
-    o.alpha_r = clamp(-weight * betadot - (1.0 - weight) * beta_hat_rate + course_d_rate
-                      - p[V_k_gamma] * gamma_e, -p[V_alpha_r_max], p[V_alpha_r_max]);
+                      approach_speed_limit(core, v, sigma));
+    o.alpha_r = clamp(alpha_r, -p[V_alpha_r_max], p[V_alpha_r_max]);
     o.alpha_w = clamp(dz_d - p[V_k_z] * z_e, -p[V_alpha_w_max], p[V_alpha_w_max]); /* (15) */
     o.beta = beta;
     o.e_c = e_c;
     return o;
 }
 
-/* beta_hat and its rate (controller_fmu.crab): steady crab angle of the sway equation (3)
- * for the sway force a disturbance observer sees, + low-passed deviation of the measured
- * sideslip, + the ALOS integral */
-static void crab(ARCCore *core, const double *s, const double *ref, double beta, double dt,
-                 int first, double *beta_hat, double *beta_hat_rate)
+/* the disturbances' sway force for the crab angle (_sway_force) */
+static double sway_force_for_crab(const ARCCore *core, const double *s, const double *est)
 {
     const double *p = core->p, *th = core->rls.theta, *lin_f = core->reg_linear;
+    double v = s[5];
+    if (p[V_force_inputs] != 0.0) return est[E_F_V];
+    if (p[V_acceleration_inputs] != 0.0)
+        return th[1] * est[E_VDOT] + th[0] * s[4] * s[6] + (p[V_k_v] + p[V_k_vv] * fabs(v)) * v;
+    if (core->loop.heading_law) return 0.0;
+    return sway_force(th[0], th[1], v, lin_f[1], lin_f[5], lin_f[10], p[V_tau_f]);
+}
+
+/* beta_hat and its rate (controller_fmu.crab): steady crab angle of the sway equation (3)
+ * for the disturbances' sway force, + low-passed deviation of the measured sideslip, + the
+ * ALOS integral (with the acceleration inputs apart: objectives' trim) */
+static void crab(ARCCore *core, const double *s, const double *ref, const double *est,
+                 double beta, double dt, int first, double *beta_hat, double *beta_hat_rate)
+{
+    const double *p = core->p, *th = core->rls.theta;
     double turn_rate, f_v, beta_ff, rate, omega, deviation;
+    int accelerations_in = p[V_acceleration_inputs] != 0.0;
     if (p[V_crab_compensation] == 0.0) { *beta_hat = 0.0; *beta_hat_rate = 0.0; return; }
     path_course(ref[3], ref[4], ref[6], ref[7], p[V_speed_scale], &turn_rate);
-    f_v = core->loop.heading_law ? 0.0
-          : sway_force(th[0], th[1], s[5], lin_f[1], lin_f[5], lin_f[10], p[V_tau_f]);
+    f_v = sway_force_for_crab(core, s, est);
+    if (accelerations_in) { /* low-passed: the estimate's noise would steer the bow */
+        if (first) core->f_v_lp = f_v;
+        else if (dt > 0.0)
+            core->f_v_lp += (1.0 - exp(-p[V_force_filter] * dt)) * (f_v - core->f_v_lp);
+        f_v = core->f_v_lp;
+    }
     beta_ff = crab_angle(hypot(ref[3], ref[4]), turn_rate, th[0], f_v, p[V_k_v], p[V_k_vv],
                          p[V_crab_max]);
     rate = (first || dt <= 0.0) ? 0.0 : (beta_ff - core->beta_ff) / dt;
+    if (accelerations_in) rate = 0.0; /* its difference quotient is not fed forward */
     core->beta_ff = beta_ff;
     omega = sideslip_filter_bandwidth(th[0], th[1], p[V_k_v], p[V_crab_filter_share],
-                                      core->loop.crab_filter_max);
+                                      core->loop.crab_filter_max, core->weight,
+                                      p[V_crab_zero_damping]);
     deviation = beta - beta_ff;
     if (!first) core->beta_lp += (1.0 - exp(-omega * dt)) * (deviation - core->beta_lp);
     beta_ff += core->beta_lp;
@@ -661,6 +763,11 @@ static void crab(ARCCore *core, const double *s, const double *ref, double beta,
     if (!first)
         core->beta_i = clamp(core->beta_i + dt * core->beta_i_rate, -p[V_crab_max],
                              p[V_crab_max]);
+    if (accelerations_in) { /* the ALOS integral trims the steered angle at any w */
+        *beta_hat = beta_ff;
+        *beta_hat_rate = rate;
+        return;
+    }
     *beta_hat = beta_ff + core->beta_i;
     *beta_hat_rate = rate + core->beta_i_rate;
 }
@@ -674,9 +781,10 @@ static double robust_slope(const ARCCore *core, double bound, double eps, double
 }
 
 /* the sample at time t: adapt on the interval that ended at t, then the thrust for
- * [t, t + h]; s = (x, y, z, psi, u, v, r, w), ref = (x_d ... dddz_d) */
+ * [t, t + h]; s = (x, y, z, psi, u, v, r, w), ref = (x_d ... dddz_d), est = (udot ... f_w),
+ * the optional inputs */
 static void arc_step(ARCCore *core, double t, double h, const double *s, const double *ref,
-                     double *out)
+                     const double *est, double *out)
 {
     const double *p = core->p;
     double dt = core->has_time ? t - core->time : 0.0;
@@ -688,9 +796,9 @@ static void arc_step(ARCCore *core, double t, double h, const double *s, const d
                                 d_u * u, d_v * v, d_r * r, d_w * w};
     double beta_now, betadot, beta_hat, beta_hat_rate, ad_u, ad_r, ad_w, e_u, e_r, e_w;
     double m_u, m_v, m_r, m_w, W, s_u, s_v, s_r, s_w, c, sn, psi_u, psi_r, psi_w;
-    double h_u, h_r, h_w, k_u2, k_r2, k_w2, tau_u, tau_r, tau_w;
+    double h_u, h_r, h_w, k_u2, k_r2, k_w2, tau_u, tau_r, tau_w, alpha_r_in, trim[2];
     const double *span = core->span, *lo = core->rls.low, *th;
-    int first, i;
+    int first, i, accelerations_in = p[V_acceleration_inputs] != 0.0;
     Objectives obj;
 
     if (!core->configured) arc_configure(core, h);
@@ -709,22 +817,47 @@ static void arc_step(ARCCore *core, double t, double h, const double *s, const d
         }
     }
 
-    conditioning_update(&core->conditioning, s, dt, guide); /* the guidance's inputs */
+    if (accelerations_in) { /* the guidance's inputs, velocities predicted with udot ... */
+        double accelerations[3];
+        accelerations[0] = est[E_UDOT];
+        accelerations[1] = est[E_VDOT];
+        accelerations[2] = est[E_WDOT];
+        conditioning_update(&core->conditioning, s, accelerations, dt, guide);
+    } else
+        conditioning_update(&core->conditioning, s, NULL, dt, guide);
 
     first = !core->has_time;
     beta_now = sideslip(guide[4], guide[5], p[V_speed_scale]);
-    betadot = (first || dt <= 0.0) ? 0.0 : wrap(beta_now - core->beta) / dt;
-    if (p[V_crab_compensation] != 0.0) /* w from the current mass estimates */
+    if (accelerations_in) /* the rate of the sideslip from the accelerations */
+        betadot = sideslip_rate(guide[4], guide[5], est[E_UDOT], est[E_VDOT],
+                                p[V_speed_scale]);
+    else /* its difference quotient */
+        betadot = (first || dt <= 0.0) ? 0.0 : wrap(beta_now - core->beta) / dt;
+    if (p[V_crab_compensation] != 0.0) { /* w from the current mass estimates */
+        double authority = accelerations_in ? p[V_course_authority]
+                                            : core->loop.course_authority;
         core->weight = core->loop.heading_law ? 0.0
-                       : sideslip_weight(core->rls.theta[0], core->rls.theta[1],
-                                         core->loop.course_authority);
-    crab(core, guide, ref, beta_now, dt, first, &beta_hat, &beta_hat_rate);
-    obj = objectives(core, guide, ref, betadot, beta_hat, beta_hat_rate, core->weight);
-    if (p[V_crab_compensation] != 0.0) /* ALOS: integrate in the tracking stage only */
-        core->beta_i_rate = (1.0 - obj.stage) * alos_rate(obj.e_c, p[V_lookahead],
-                                                          p[V_alos_gain]);
+                       : sideslip_weight(core->rls.theta[0], core->rls.theta[1], authority);
+    }
+    crab(core, guide, ref, est, beta_now, dt, first, &beta_hat, &beta_hat_rate);
+    trim[0] = core->beta_i;
+    trim[1] = core->beta_i_rate;
+    obj = objectives(core, guide, ref, betadot, beta_hat, beta_hat_rate, core->weight,
+                     accelerations_in ? trim : NULL);
+    if (p[V_crab_compensation] != 0.0) { /* ALOS: integrate in the tracking stage only */
+        double lookahead = accelerations_in ? lookahead_now(core) : p[V_lookahead];
+        core->beta_i_rate = (1.0 - obj.stage) * alos_rate(obj.e_c, lookahead, p[V_alos_gain]);
+    }
+    alpha_r_in = obj.alpha_r;
+    if (accelerations_in) { /* alpha_r differentiated without the yaw rate's sideslip part */
+        const double *tt = core->rls.theta;
+        double u_g = guide[4], v_g = guide[5], r_g = guide[6];
+        alpha_r_in = obj.alpha_r + core->weight * p[V_sideslip_rate_share]
+                     * sideslip_rate(u_g, v_g, tt[1] * v_g * r_g / tt[0],
+                                     -tt[0] * u_g * r_g / tt[1], p[V_speed_scale]);
+    }
     ad_u = command_filter_update(&core->filters[0], obj.alpha_u, omega_f, p[V_filter_zeta], dt);
-    ad_r = command_filter_update(&core->filters[1], obj.alpha_r, omega_f, p[V_filter_zeta], dt);
+    ad_r = command_filter_update(&core->filters[1], alpha_r_in, omega_f, p[V_filter_zeta], dt);
     ad_w = command_filter_update(&core->filters[2], obj.alpha_w, omega_f, p[V_filter_zeta], dt);
     e_u = u - obj.alpha_u; /* (10)-(12) */
     e_r = r - obj.alpha_r;
@@ -753,6 +886,10 @@ static void arc_step(ARCCore *core, double t, double h, const double *s, const d
     tau_u = -psi_u + d_u * u - (p[V_k_us1] + k_u2) * e_u - p[V_k_ub] * obj.x_eb;
     tau_r = -psi_r + d_r * r - (p[V_k_rs1] + k_r2) * e_r - p[V_k_rb] * obj.gamma_e;
     tau_w = -psi_w + d_w * w - (p[V_k_ws1] + k_w2) * e_w - p[V_k_wb] * obj.z_e;
+    if (p[V_force_inputs] != 0.0) { /* the filter's forces beyond the adapted constant ones */
+        tau_u -= est[E_F_U] - (c * s_u + sn * s_v);
+        tau_w -= est[E_F_W] - (W + s_w - p[V_W]);
+    }
     tau_u = clamp(tau_u, -p[V_tau_u_max], p[V_tau_u_max]);
     tau_r = clamp(tau_r, -p[V_tau_r_max], p[V_tau_r_max]);
     tau_w = clamp(tau_w, -p[V_tau_w_max], p[V_tau_w_max]);

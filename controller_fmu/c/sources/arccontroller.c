@@ -122,6 +122,11 @@ static int check(const double *p, char *why, size_t size)
                  "filter reaches the course zero)", R(0, p[V_crab_filter_share]));
         return 1;
     }
+    if (p[V_sideslip_rate_share] > 1.0) {
+        snprintf(why, size, "parameter sideslip_rate_share = %s must be at most 1 (1: the "
+                 "paper's law)", R(0, p[V_sideslip_rate_share]));
+        return 1;
+    }
     if (p[V_crab_max] >= 1.5) {
         snprintf(why, size, "parameter crab_max = %s must be below 1.5 rad", R(0, p[V_crab_max]));
         return 1;
@@ -194,7 +199,7 @@ static int model_step(Data *d, double t, double h, char *why, size_t size)
         return 1;
     }
     arc_step(&d->core, t, h, &d->r[FIRST_INPUT], &d->r[FIRST_INPUT + N_STATE_INPUTS],
-             &d->r[FIRST_OUTPUT]);
+             &d->r[V_udot], &d->r[FIRST_OUTPUT]);
     return 0;
 }
 

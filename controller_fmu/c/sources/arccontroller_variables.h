@@ -4,7 +4,7 @@
 #define ARCCONTROLLERC_VARIABLES_H
 
 #define MODEL_NAME "ARCControllerC"
-#define MODEL_GUID "{563ec322-58d5-5348-85a3-d6b2d1f04b03}"
+#define MODEL_GUID "{b4fe33d3-f776-54cc-9f33-b46f25c43293}"
 
 enum {
     V_k_rho,
@@ -45,6 +45,8 @@ enum {
     V_crab_max,
     V_crab_filter_share,
     V_crab_filter_max,
+    V_crab_zero_damping,
+    V_munk_share,
     V_thrust_lag,
     V_input_delay,
     V_phase_budget,
@@ -53,6 +55,10 @@ enum {
     V_heading_noise,
     V_yaw_rate_noise,
     V_velocity_noise,
+    V_acceleration_inputs,
+    V_force_inputs,
+    V_sideslip_rate_share,
+    V_force_filter,
     V_m_u,
     V_m_v,
     V_m_r,
@@ -129,6 +135,14 @@ enum {
     V_dddx_d,
     V_dddy_d,
     V_dddz_d,
+    V_udot,
+    V_vdot,
+    V_rdot,
+    V_wdot,
+    V_f_u,
+    V_f_v,
+    V_f_r,
+    V_f_w,
     V_tau_u,
     V_tau_r,
     V_tau_w,
@@ -192,6 +206,8 @@ static const char *const NAMES[N_VARIABLES] = {
     "crab_max",
     "crab_filter_share",
     "crab_filter_max",
+    "crab_zero_damping",
+    "munk_share",
     "thrust_lag",
     "input_delay",
     "phase_budget",
@@ -200,6 +216,10 @@ static const char *const NAMES[N_VARIABLES] = {
     "heading_noise",
     "yaw_rate_noise",
     "velocity_noise",
+    "acceleration_inputs",
+    "force_inputs",
+    "sideslip_rate_share",
+    "force_filter",
     "m_u",
     "m_v",
     "m_r",
@@ -276,6 +296,14 @@ static const char *const NAMES[N_VARIABLES] = {
     "dddx_d",
     "dddy_d",
     "dddz_d",
+    "udot",
+    "vdot",
+    "rdot",
+    "wdot",
+    "f_u",
+    "f_v",
+    "f_r",
+    "f_w",
     "tau_u",
     "tau_r",
     "tau_w",
@@ -337,6 +365,8 @@ static const double STARTS[N_VARIABLES] = {
     1.0, /* crab_max */
     0.3, /* crab_filter_share */
     0.5, /* crab_filter_max */
+    0.5, /* crab_zero_damping */
+    0.5, /* munk_share */
     0.0, /* thrust_lag */
     0.0, /* input_delay */
     0.349, /* phase_budget */
@@ -345,6 +375,10 @@ static const double STARTS[N_VARIABLES] = {
     0.0, /* heading_noise */
     0.0, /* yaw_rate_noise */
     0.0, /* velocity_noise */
+    0.0, /* acceleration_inputs */
+    0.0, /* force_inputs */
+    0.5, /* sideslip_rate_share */
+    0.5, /* force_filter */
     215.0, /* m_u */
     265.0, /* m_v */
     80.0, /* m_r */
@@ -421,6 +455,14 @@ static const double STARTS[N_VARIABLES] = {
     0.0, /* dddx_d */
     0.0, /* dddy_d */
     0.0, /* dddz_d */
+    0.0, /* udot */
+    0.0, /* vdot */
+    0.0, /* rdot */
+    0.0, /* wdot */
+    0.0, /* f_u */
+    0.0, /* f_v */
+    0.0, /* f_r */
+    0.0, /* f_w */
     0.0, /* tau_u */
     0.0, /* tau_r */
     0.0, /* tau_w */
@@ -481,6 +523,8 @@ static const unsigned char IS_BOOLEAN[N_VARIABLES] = {
     0, /* crab_max */
     0, /* crab_filter_share */
     0, /* crab_filter_max */
+    0, /* crab_zero_damping */
+    0, /* munk_share */
     0, /* thrust_lag */
     0, /* input_delay */
     0, /* phase_budget */
@@ -489,6 +533,10 @@ static const unsigned char IS_BOOLEAN[N_VARIABLES] = {
     0, /* heading_noise */
     0, /* yaw_rate_noise */
     0, /* velocity_noise */
+    1, /* acceleration_inputs */
+    1, /* force_inputs */
+    0, /* sideslip_rate_share */
+    0, /* force_filter */
     0, /* m_u */
     0, /* m_v */
     0, /* m_r */
@@ -565,6 +613,14 @@ static const unsigned char IS_BOOLEAN[N_VARIABLES] = {
     0, /* dddx_d */
     0, /* dddy_d */
     0, /* dddz_d */
+    0, /* udot */
+    0, /* vdot */
+    0, /* rdot */
+    0, /* wdot */
+    0, /* f_u */
+    0, /* f_v */
+    0, /* f_r */
+    0, /* f_w */
     0, /* tau_u */
     0, /* tau_r */
     0, /* tau_w */
@@ -629,6 +685,8 @@ static const unsigned char CHECK[N_VARIABLES] = {
     CHECK_POSITIVE, /* crab_max */
     CHECK_NONNEGATIVE, /* crab_filter_share */
     CHECK_POSITIVE, /* crab_filter_max */
+    CHECK_POSITIVE, /* crab_zero_damping */
+    CHECK_NONNEGATIVE, /* munk_share */
     CHECK_NONNEGATIVE, /* thrust_lag */
     CHECK_NONNEGATIVE, /* input_delay */
     CHECK_POSITIVE, /* phase_budget */
@@ -637,6 +695,10 @@ static const unsigned char CHECK[N_VARIABLES] = {
     CHECK_NONNEGATIVE, /* heading_noise */
     CHECK_NONNEGATIVE, /* yaw_rate_noise */
     CHECK_NONNEGATIVE, /* velocity_noise */
+    CHECK_NONE, /* acceleration_inputs */
+    CHECK_NONE, /* force_inputs */
+    CHECK_NONNEGATIVE, /* sideslip_rate_share */
+    CHECK_POSITIVE, /* force_filter */
     CHECK_POSITIVE, /* m_u */
     CHECK_POSITIVE, /* m_v */
     CHECK_POSITIVE, /* m_r */
@@ -713,6 +775,14 @@ static const unsigned char CHECK[N_VARIABLES] = {
     CHECK_NONE, /* dddx_d */
     CHECK_NONE, /* dddy_d */
     CHECK_NONE, /* dddz_d */
+    CHECK_NONE, /* udot */
+    CHECK_NONE, /* vdot */
+    CHECK_NONE, /* rdot */
+    CHECK_NONE, /* wdot */
+    CHECK_NONE, /* f_u */
+    CHECK_NONE, /* f_v */
+    CHECK_NONE, /* f_r */
+    CHECK_NONE, /* f_w */
     CHECK_NONE, /* tau_u */
     CHECK_NONE, /* tau_r */
     CHECK_NONE, /* tau_w */
@@ -774,6 +844,8 @@ static const unsigned char DERIVABLE[N_VARIABLES] = {
     0, /* crab_max */
     0, /* crab_filter_share */
     0, /* crab_filter_max */
+    0, /* crab_zero_damping */
+    0, /* munk_share */
     0, /* thrust_lag */
     0, /* input_delay */
     0, /* phase_budget */
@@ -782,6 +854,10 @@ static const unsigned char DERIVABLE[N_VARIABLES] = {
     0, /* heading_noise */
     0, /* yaw_rate_noise */
     0, /* velocity_noise */
+    0, /* acceleration_inputs */
+    0, /* force_inputs */
+    0, /* sideslip_rate_share */
+    0, /* force_filter */
     0, /* m_u */
     0, /* m_v */
     0, /* m_r */
@@ -858,6 +934,14 @@ static const unsigned char DERIVABLE[N_VARIABLES] = {
     0, /* dddx_d */
     0, /* dddy_d */
     0, /* dddz_d */
+    0, /* udot */
+    0, /* vdot */
+    0, /* rdot */
+    0, /* wdot */
+    0, /* f_u */
+    0, /* f_v */
+    0, /* f_r */
+    0, /* f_w */
     0, /* tau_u */
     0, /* tau_r */
     0, /* tau_w */

@@ -251,18 +251,43 @@ static void fuse(Data *d, int c, double valid)
 }
 
 /* ------------------------------------------------------------------ the step */
+static double root(double variance) { return sqrt(variance > 0.0 ? variance : 0.0); }
+
 static void publish(Data *d)
 {
-    int i;
+    double rates[N], F[N][N], tau[3];
+    int i, j, k;
     if (d->r[V_enabled] == 0.0) {
-        for (i = 0; i < 8; i++) d->r[V_x + i] = d->r[V_x_m + i];
+        double *p = d->r;
+        for (i = 0; i < 8; i++) p[V_x + i] = p[V_x_m + i];
+        /* the accelerometers' specific force with the measured velocities' Coriolis terms */
+        p[V_udot] = p[V_a_x_m] + p[V_v_m] * p[V_r_m];
+        p[V_vdot] = p[V_a_y_m] - p[V_u_m] * p[V_r_m];
+        p[V_rdot] = 0.0;
+        p[V_wdot] = p[V_a_z_m];
         return;
     }
     for (i = 0; i < 8; i++) {
         d->r[V_x + i] = d->X[i];
-        d->r[V_sd_x + i] = sqrt(d->P[i][i] > 0.0 ? d->P[i][i] : 0.0);
+        d->r[V_sd_x + i] = root(d->P[i][i]);
     }
     for (i = 0; i < 5; i++) d->r[V_b_r + i] = d->X[I_B + i];
+    /* the accelerations of eqs (3)-(4) at the estimate with the thrust delivered now (the
+     * lag's state; without a lag the input held over the last step), their standard
+     * deviations G P G^T, G the Jacobian's rows */
+    for (i = 0; i < 3; i++) tau[i] = d->r[V_thrust_lag] == 0.0 ? d->applied[i] : d->thrust[i];
+    derivatives(d->r, d->X, tau, rates);
+    jacobian(d->r, d->X, F);
+    for (i = 0; i < 4; i++) {
+        const double *g = F[4 + i];
+        double spread = 0.0;
+        for (j = 0; j < N; j++)
+            if (g[j] != 0.0)
+                for (k = 0; k < N; k++) spread += g[j] * d->P[j][k] * g[k];
+        d->r[V_udot + i] = rates[4 + i];
+        d->r[V_sd_udot + i] = root(spread);
+    }
+    for (i = 0; i < 4; i++) d->r[V_sd_f_u + i] = root(d->P[I_F + i][I_F + i]);
 }
 
 static void remember(Data *d, double t)

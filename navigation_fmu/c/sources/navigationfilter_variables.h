@@ -4,7 +4,7 @@
 #define NAVIGATIONFILTERC_VARIABLES_H
 
 #define MODEL_NAME "NavigationFilterC"
-#define MODEL_GUID "{aa39589a-47f7-5fb1-a943-cb86bc901dfe}"
+#define MODEL_GUID "{b295cb89-3636-54b2-8710-39b4a5a811d7}"
 
 enum {
     V_m_u,
@@ -76,6 +76,18 @@ enum {
     V_f_v,
     V_f_r,
     V_f_w,
+    V_udot,
+    V_vdot,
+    V_rdot,
+    V_wdot,
+    V_sd_udot,
+    V_sd_vdot,
+    V_sd_rdot,
+    V_sd_wdot,
+    V_sd_f_u,
+    V_sd_f_v,
+    V_sd_f_r,
+    V_sd_f_w,
     N_VARIABLES
 };
 #define FIRST_INPUT V_x_m
@@ -151,6 +163,18 @@ static const char *const NAMES[N_VARIABLES] = {
     "f_v",
     "f_r",
     "f_w",
+    "udot",
+    "vdot",
+    "rdot",
+    "wdot",
+    "sd_udot",
+    "sd_vdot",
+    "sd_rdot",
+    "sd_wdot",
+    "sd_f_u",
+    "sd_f_v",
+    "sd_f_r",
+    "sd_f_w",
 };
 
 /* start values (Booleans: 1 true, 0 false) */
@@ -224,6 +248,18 @@ static const double STARTS[N_VARIABLES] = {
     0.0, /* f_v */
     0.0, /* f_r */
     0.0, /* f_w */
+    0.0, /* udot */
+    0.0, /* vdot */
+    0.0, /* rdot */
+    0.0, /* wdot */
+    0.0, /* sd_udot */
+    0.0, /* sd_vdot */
+    0.0, /* sd_rdot */
+    0.0, /* sd_wdot */
+    0.0, /* sd_f_u */
+    0.0, /* sd_f_v */
+    0.0, /* sd_f_r */
+    0.0, /* sd_f_w */
 };
 
 static const unsigned char IS_BOOLEAN[N_VARIABLES] = {
@@ -296,6 +332,18 @@ static const unsigned char IS_BOOLEAN[N_VARIABLES] = {
     0, /* f_v */
     0, /* f_r */
     0, /* f_w */
+    0, /* udot */
+    0, /* vdot */
+    0, /* rdot */
+    0, /* wdot */
+    0, /* sd_udot */
+    0, /* sd_vdot */
+    0, /* sd_rdot */
+    0, /* sd_wdot */
+    0, /* sd_f_u */
+    0, /* sd_f_v */
+    0, /* sd_f_r */
+    0, /* sd_f_w */
 };
 
 /* parameter checks of the Python core (fmu_common/validate.py), in its order,
@@ -372,6 +420,18 @@ static const unsigned char CHECK[N_VARIABLES] = {
     CHECK_NONE, /* f_v */
     CHECK_NONE, /* f_r */
     CHECK_NONE, /* f_w */
+    CHECK_NONE, /* udot */
+    CHECK_NONE, /* vdot */
+    CHECK_NONE, /* rdot */
+    CHECK_NONE, /* wdot */
+    CHECK_NONE, /* sd_udot */
+    CHECK_NONE, /* sd_vdot */
+    CHECK_NONE, /* sd_rdot */
+    CHECK_NONE, /* sd_wdot */
+    CHECK_NONE, /* sd_f_u */
+    CHECK_NONE, /* sd_f_v */
+    CHECK_NONE, /* sd_f_r */
+    CHECK_NONE, /* sd_f_w */
 };
 
 #endif
