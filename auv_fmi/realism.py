@@ -8,7 +8,8 @@ Each case runs auv_fmi.realistic, the loop of the cores, which equals the co-sim
 of systems/realistic.ssd bit for bit (tests/test_realistic.py), in a pool of worker
 processes. The controller is told the loop it runs in as systems/realistic.ssd tells it:
 the thrusters' lag, and as the noise of its inputs the filter's standard deviations
-(scaled with the suite) or, without the filter, the sensors' own figures.
+(scaled with the suite) or, without the filter (disabled: it passes the measurements on,
+the accelerometers' for the accelerations), the sensors' own figures and no forces.
 """
 
 from __future__ import annotations
@@ -54,7 +55,9 @@ def scaled_sensors(factor: float) -> SensorParameters:
 def scenario(case: Case, lospid: bool, stop_time: float = 300.0) -> RealisticScenario:
     """The realistic loop of ``case``, with ARC (told the loop) or LOS + PID."""
     sensors = scaled_sensors(case.noise)
-    navigation = None
+    # without the filter, as systems/realistic.ssd with navigation.enabled = false: the
+    # measurements pass on, the accelerations are the accelerometers'
+    navigation = NavigationParameters(enabled=False)
     if case.filtered:  # the filter is tuned for the noise it gets (at least the suite's)
         figures = {name: getattr(sensors if case.noise >= 1.0 else SensorParameters(), name)
                    for name in ("position_noise", "depth_noise", "heading_noise",
@@ -65,7 +68,8 @@ def scenario(case: Case, lospid: bool, stop_time: float = 300.0) -> RealisticSce
     if lospid:
         controller = LOSPIDParameters()
     else:
-        told = dict(REALISTIC_ARC, thrust_lag=case.lag)
+        # without the filter there are no unmodelled forces to take
+        told = dict(REALISTIC_ARC, thrust_lag=case.lag, force_inputs=case.filtered)
         for name in NOISE_FIGURES:
             told[name] = (REALISTIC_ARC[name] if case.filtered else getattr(
                 SensorParameters(), name)) * case.noise

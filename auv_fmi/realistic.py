@@ -45,7 +45,7 @@ REALISTIC_ARC = {"thrust_lag": 0.2, "position_noise": 0.01,
 PLANT_RATES = ("udot", "vdot", "rdot", "wdot")
 #: What both realistic systems set on the navigation filter: it is given the commanded
 #: thrust and lags it as the thrusters do.
-REALISTIC_NAVIGATION = {"thrust_lag": 0.2, "force_share": 0.01}
+REALISTIC_NAVIGATION = {"thrust_lag": 0.2}
 
 
 @dataclass

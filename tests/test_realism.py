@@ -44,7 +44,8 @@ def test_a_case_is_the_loop_it_names():
 
 def test_without_the_filter_arc_is_told_the_sensors_figures():
     raw = scenario(Case(noise=1.0, lag=0.2, period=0.1, filtered=False), False)
-    assert raw.navigation is None
+    assert raw.navigation is not None and not raw.navigation.enabled  # passes them on
+    assert raw.controller.acceleration_inputs and not raw.controller.force_inputs
     assert raw.controller.position_noise == SensorParameters().position_noise
     assert raw.controller.heading_noise == SensorParameters().heading_noise
     exact = scenario(Case(noise=0.0, lag=0.2, period=0.1, filtered=True), False)
