@@ -366,10 +366,63 @@ def _variation(text: str):
         raise argparse.ArgumentTypeError(str(error)) from None
 
 
+def sweep_tables(parser: argparse.ArgumentParser) -> None:
+    """The options of a sweep's summary tables (sweep, and report of a sweep's folder)."""
+    parser.add_argument("--threshold", type=float, action="append",
+                        help="max horizontal error counted as tracking [m] (default 0.02; "
+                             "repeatable: the first is the summary's, every one a column "
+                             "of the --by tables)")
+    parser.add_argument("--by", action="append", default=[], metavar="COLUMN[/COLUMN]=EDGES",
+                        help="also a table of the runs split by a varied parameter or a "
+                             "ratio of two, at these edges, e.g. "
+                             "plant.m_u/plant.m_v=0.7,0.85,1,1.2 (repeatable)")
+    parser.add_argument("--yaw-rate-bound", type=float, metavar="N_M_PER_S",
+                        help="in the --by tables, the share of runs whose mean absolute "
+                             "yaw-moment rate is within this")
+
+
+def _sweep_summary(rows: list[dict], names: list[str], args: argparse.Namespace) -> str:
+    """The summary tables of a sweep's rows, with the --by tables."""
+    from auv_fmi.sweep.report import parse_split, split_table, summary_tables
+
+    thresholds = args.threshold or [0.02]
+    text = summary_tables(rows, names, thresholds[0])
+    for spec in args.by:
+        numerator, denominator, edges = parse_split(spec)
+        text += "\n" + split_table(rows, numerator, denominator, edges, thresholds,
+                                   args.yaw_rate_bound)
+    return text
+
+
+def _report_command(args: argparse.Namespace) -> int:
+    """report: a run's metrics, or a sweep folder's tables from its runs.csv."""
+    out = Path(args.dir)
+    if not (out / "runs.csv").is_file():
+        if args.by or args.yaw_rate_bound is not None or args.threshold:
+            return _fail("report", ValueError(
+                f"{out} holds no runs.csv: --threshold, --by and --yaw-rate-bound are for "
+                "a sweep's folder"), 2)
+        return _report(out, args.window)
+    from auv_fmi.sweep.report import read_runs
+
+    try:
+        rows = read_runs(out / "runs.csv")
+        info = json.loads((out / "sweep.json").read_text()) if (out / "sweep.json").is_file() \
+            else {}
+        names = [v.split("=")[0] for v in info.get("vary", [])] + list(info.get("fixed", {}))
+        tables = _sweep_summary(rows, names, args)
+    except (KeyError, ValueError, OSError) as error:
+        return _fail("report", error, 2)
+    (out / "summary.md").write_text(tables)
+    print(tables, end="")
+    print(f"wrote {out / 'summary.md'}")
+    return 0
+
+
 def _sweep(args: argparse.Namespace) -> int:
     from auv_fmi import sweep as sweeping
     from auv_fmi.progress import ProgressBar
-    from auv_fmi.sweep.report import plot_sweep, summary_tables, write_runs
+    from auv_fmi.sweep.report import parse_split, plot_sweep, write_runs
     from master.errors import MasterError
 
     # dask sets its loggers to info when it is imported: follow -v/-q instead
@@ -384,6 +437,8 @@ def _sweep(args: argparse.Namespace) -> int:
                                     args.isolate, args.timeout,
                                     args.call_timeout if args.isolate else None)
     try:
+        for spec in args.by:  # refused before any run, not after them
+            parse_split(spec)
         plan = sweeping.plan(systems, args.vary, args.samples, args.seed, dict(args.param),
                              settings, args.window)
     except (MasterError, ValueError, FileNotFoundError) as error:
@@ -432,9 +487,12 @@ def _sweep(args: argparse.Namespace) -> int:
         print(f"auv-fmi sweep: interrupted after {len(rows)} of {total} runs; they are in "
               f"{csv}", file=sys.stderr)
         return 130
-    tables = summary_tables(rows, names, args.threshold)
+    try:
+        tables = _sweep_summary(rows, names, args)
+    except ValueError as error:  # a --by column no system has: the rows are written
+        return _fail("sweep", error, 2)
     (out / "summary.md").write_text(tables)
-    plot = plot_sweep(rows, out / "sweep.png", args.threshold)
+    plot = plot_sweep(rows, out / "sweep.png", (args.threshold or [0.02])[0])
     print(tables, end="")
     crashed = sum(1 for r in rows if r["status"] == "crashed")
     print(f"{len(rows)} runs in {wall:.1f} s wall, {failed - crashed} failed, {crashed} "
@@ -572,16 +630,17 @@ def parser() -> argparse.ArgumentParser:
                        help="default: the system's (see run --algorithm)")
     sweep.add_argument("--strict", action="store_true", help=STRICT_HELP)
     isolation(sweep, call_default=SWEEP_CALL_TIMEOUT)
-    sweep.add_argument("--threshold", type=float, default=0.02,
-                       help="max horizontal error counted as tracking [m] (default 0.02)")
+    sweep_tables(sweep)
     sweep.add_argument("--out", default="results/sweep", help="output folder")
     window(sweep)
     sweep.set_defaults(run=_sweep)
 
-    report = command("report", help="tracking metrics of a run -> metrics.json")
+    report = command("report", help="tracking metrics of a run -> metrics.json; of a "
+                     "sweep's folder (its runs.csv) -> summary.md")
     report.add_argument("dir")
     window(report)
-    report.set_defaults(run=lambda a: _report(Path(a.dir), a.window))
+    sweep_tables(report)
+    report.set_defaults(run=_report_command)
 
     plot = command("plot", help="the paper's figures of a run, as PNG")
     plot.add_argument("dir")

@@ -78,6 +78,22 @@ def test_systems_are_compared_on_the_same_parameter_sets(paper_ssd, tmp_path):
     tables = (tmp_path / "compare" / "summary.md").read_text()
     assert f"### {paper_ssd}" in tables and f"### {lospid}" in tables
     assert done.stdout.count("| runs | failed |") == 2
+    # the summary again from runs.csv, with the runs split by the drawn m_u
+    split = ["--by", "plant.m_u=215", "--threshold", "0.05", "--threshold", "0.2",
+             "--yaw-rate-bound", "40"]
+    again = auv_fmi("report", "compare", *split, cwd=tmp_path)
+    assert again.returncode == 0, again.stderr
+    assert again.stdout.count("| plant.m_u | runs | median max [m]") == 2
+    assert "| < 0.05 m | < 0.2 m | median yaw thrust rate [N m/s] | yaw thrust rate <= 40 " \
+        "N m/s |" in again.stdout
+    assert again.stdout.count("| **all** | 2 |") == 2
+    assert (tmp_path / "compare" / "summary.md").read_text() in again.stdout
+    single = auv_fmi("run", str(paper_ssd), "--stop-time", "1", "--out", "one", cwd=tmp_path)
+    assert single.returncode == 0, single.stderr
+    refused = auv_fmi("report", "one", *split, cwd=tmp_path)
+    assert refused.returncode == 2
+    assert "one holds no runs.csv: --threshold, --by and --yaw-rate-bound are for a " \
+        "sweep's folder" in refused.stderr
 
 
 def test_failed_runs_are_rows_and_the_sweep_goes_on(lab):
@@ -130,6 +146,8 @@ def test_invalid_sampled_values_fail_their_runs_only(paper_ssd, tmp_path):
     (["--vary", "plant.m_u=0:1", "--param", "plant.nope=1"], "component plant has no "
                                                                "variable 'nope'"),
     (["--vary", "plant.m_u=0:1", "--workers", "0"], "--workers 0: must be >= 1"),
+    (["--vary", "plant.m_u=0:1", "--by", "plant.m_u=3,2"], "--by plant.m_u=3,2: give one "
+                                                           "or more edges in increasing"),
 ])
 def test_bad_input_is_refused_before_any_run(paper_ssd, tmp_path, args, words):
     done = auv_fmi("sweep", str(paper_ssd), "--samples", "2", *args, "--out", "x",

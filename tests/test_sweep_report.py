@@ -3,15 +3,18 @@
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pytest
 
 from auv_fmi.sweep.report import (
     binned_table,
+    parse_split,
     plot_sweep,
     rank_correlation,
     read_runs,
+    split_table,
     summary_tables,
     worse_runs,
     write_runs,
@@ -45,6 +48,10 @@ def test_runs_csv_round_trip_is_exact(tmp_path):
     assert math.isnan(back[0]["settle_time"])
     assert back[3]["status"] == "failed" and "horizontal_max" not in back[3]
     assert back[3]["error"] == "component plant: boom"
+    flagged = [dict(r, **{"controller.force_inputs": "false"}) for r in rows]
+    again = read_runs(write_runs(flagged, ["plant.m_u", "controller.force_inputs"],
+                                 tmp_path / "flags.csv"))
+    assert again[0]["controller.force_inputs"] == "false"  # a fixed Boolean stays text
     assert path.read_text().splitlines()[0].startswith(
         "system,run,status,error,worker,fmu_loads,wall_time,plant.m_u,window_start,window_end,"
         "horizontal_max")
@@ -90,6 +97,54 @@ def test_binned_table_splits_runs_by_a_value_of_the_row():
     assert lines[3] == ("| 105 to 125 | 2 | 1 of 2 | 0.0175 | 0.0300 | 0 of 2 | 0.0650 | "
                         "0.0700 |")
     assert lines[4] == "| >= 125 | 1 | 0 of 1 | 0.0400 | 0.0400 | 0 of 1 | 0.0800 | 0.0800 |"
+
+
+def test_the_split_table_gives_each_bin_its_distribution_shares_and_yaw_rates():
+    # m_u = 100 ... 130 over m_v = 200: ratios 0.5, 0.55, 0.6, 0.65; one failed run
+    rows = rows_of("s/a.ssd", [0.01, 0.03, 0.09, 0.04], failed=1)
+    for i, row in enumerate(rows):
+        row["plant.m_v"] = 200.0
+        row["thrust_rate_r"] = 10.0 * (i + 1)
+    rows[-1]["plant.m_u"] = 110.0  # the failed run lies in the first bin
+    numerator, denominator, edges = parse_split("plant.m_u/plant.m_v=0.56,0.62")
+    assert (numerator, denominator, edges) == ("plant.m_u", "plant.m_v", [0.56, 0.62])
+    text = split_table(rows, numerator, denominator, edges, [0.02, 0.05], rate_bound=25.0)
+    lines = text.splitlines()
+    assert lines[0] == "#### s/a.ssd"
+    assert lines[2] == ("| plant.m_u / plant.m_v | runs | median max [m] | 95th percentile "
+                        "[m] | worst [m] | < 0.02 m | < 0.05 m | median yaw thrust rate "
+                        "[N m/s] | yaw thrust rate <= 25 N m/s |")
+    # bin < 0.56: runs 0, 1 and the failed one (a miss, outside the distribution)
+    assert lines[4] == ("| < 0.56 | 3 | 0.020 | 0.029 | 0.030 | 33.3 % | 66.7 % | 15 | "
+                        "66.7 % |")
+    assert lines[5] == "| 0.56 to 0.62 | 1 | 0.090 | 0.090 | 0.090 | 0.0 % | 0.0 % | 30 | 0.0 % |"
+    assert lines[6] == "| >= 0.62 | 1 | 0.040 | 0.040 | 0.040 | 0.0 % | 100.0 % | 40 | 0.0 % |"
+    assert lines[7].startswith("| **all** | 5 | 0.035 |")
+    assert split_table(rows, "plant.m_u", None, [115.0], [0.05]).splitlines()[4].startswith(
+        "| < 115 | 3 |")
+
+
+@pytest.mark.parametrize(("text", "words"), [
+    ("plant.m_u", "give COLUMN=EDGES"), ("plant.m_u=", "one or more edges"),
+    ("plant.m_u=2,1", "increasing order"), ("plant.m_u=a,b", "are not numbers")])
+def test_a_bad_split_is_named(text, words):
+    with pytest.raises(ValueError, match=words):
+        parse_split(text)
+
+
+def test_a_split_by_a_column_no_run_has_is_refused():
+    message = "s/a.ssd's runs have no column plant.nothing"
+    with pytest.raises(ValueError, match=re.escape(message)):
+        split_table(rows_of("s/a.ssd", [0.01]), "plant.nothing", None, [1.0], [0.02])
+
+
+def test_a_zero_denominator_puts_the_run_in_no_bin_but_in_all():
+    rows = rows_of("s/a.ssd", [0.01, 0.03])
+    for row, m_v in zip(rows, (0.0, 200.0)):
+        row.update({"plant.m_v": m_v, "thrust_rate_r": 10.0})
+    lines = split_table(rows, "plant.m_u", "plant.m_v", [0.52], [0.02]).splitlines()
+    assert lines[4].startswith("| >= 0.52 | 1 | 0.030 |")  # 110 / 200; no "< 0.52" row
+    assert lines[5].startswith("| **all** | 2 |")
 
 
 def test_worse_runs_compares_the_same_parameter_sets():

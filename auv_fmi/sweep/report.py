@@ -29,7 +29,9 @@ def write_runs(rows: list[dict], parameters: list[str], path: Path) -> Path:
 
 
 def read_runs(path: Path) -> list[dict]:
-    """Rows of a ``runs.csv``, numbers as floats (run as int), empty cells left out."""
+    """Rows of a ``runs.csv``, numbers as floats (run as int), other text (a fixed
+    Boolean or String parameter, ``--param controller.force_inputs=false``) as it is,
+    empty cells left out."""
     rows = []
     with path.open(newline="", encoding="utf-8") as f:
         for raw in csv.DictReader(f):
@@ -42,7 +44,10 @@ def read_runs(path: Path) -> list[dict]:
                 elif key in ("run", "fmu_loads"):
                     row[key] = int(text)
                 else:
-                    row[key] = float(text)
+                    try:
+                        row[key] = float(text)
+                    except ValueError:
+                        row[key] = text
             rows.append(row)
     return rows
 
@@ -66,6 +71,8 @@ def _value(value) -> str:
     """A parameter value for the tables: whole numbers (a seed) as they are, other
     numbers to 4 digits, text (a --param value) as given."""
     if isinstance(value, float) and not isinstance(value, bool):
+        if value.is_integer() and abs(value) < 1e15:  # a seed read back from runs.csv
+            return str(int(value))
         return f"{value:.4g}"
     return str(value)
 
@@ -224,6 +231,79 @@ def binned_table(rows: list[dict], value, edges: list[float], label: str,
                                                   " | - | -"))
         lines.append(f"| {name} | {count} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
+
+
+def parse_split(text: str) -> tuple[str, str | None, list[float]]:
+    """``--by`` text: "plant.m_u/plant.m_v=0.7,0.85,1" (a ratio of two columns of
+    runs.csv) or "plant.m_u=180,250" (one column), then the bin edges, ascending."""
+    expression, sep, edges_text = text.partition("=")
+    if not sep or not expression:
+        raise ValueError(f"--by {text}: give COLUMN=EDGES or COLUMN/COLUMN=EDGES, "
+                         "e.g. plant.m_u/plant.m_v=0.7,0.85,1,1.2")
+    numerator, _, denominator = expression.partition("/")
+    try:
+        edges = [float(e) for e in edges_text.split(",") if e.strip()]
+    except ValueError:
+        raise ValueError(f"--by {text}: the edges {edges_text!r} are not numbers") from None
+    if not edges or edges != sorted(edges) or len(set(edges)) != len(edges):
+        raise ValueError(f"--by {text}: give one or more edges in increasing order")
+    return numerator, denominator or None, edges
+
+
+def split_table(rows: list[dict], numerator: str, denominator: str | None,
+                edges: list[float], thresholds: list[float],
+                rate_bound: float | None = None) -> str:
+    """Markdown, per system: its runs split by the value of ``numerator`` (over
+    ``denominator``: a ratio such as the drawn vehicle's m_u / m_v) at ``edges``, and all
+    of them: per bin the runs, the median, 95th percentile and worst max horizontal error,
+    the share of runs below each of ``thresholds``, the median mean absolute yaw-moment
+    rate and, with ``rate_bound``, the share of runs within it. Failed runs count as not
+    below and not within, and are left out of the distributions."""
+    def value(row):  # a zero denominator puts the run in no bin (but in "all")
+        if denominator is None:
+            return row[numerator]
+        return row[numerator] / row[denominator] if row[denominator] else math.nan
+
+    label = f"{numerator} / {denominator}" if denominator else numerator
+    columns = ["runs", "median max [m]", "95th percentile [m]", "worst [m]",
+               *(f"< {t:g} m" for t in thresholds), "median yaw thrust rate [N m/s]"]
+    if rate_bound is not None:
+        columns.append(f"yaw thrust rate <= {rate_bound:g} N m/s")
+    bounds = [-math.inf, *edges, math.inf]
+    parts = []
+    for system, group in _by_system(rows).items():
+        known = [r for r in group if numerator in r and (denominator is None
+                                                         or denominator in r)]
+        if not known:
+            raise ValueError(f"--by: {system}'s runs have no column {numerator}"
+                             + (f" or {denominator}" if denominator else ""))
+        lines = [f"#### {system}", "", f"| {label} | " + " | ".join(columns) + " |",
+                 "|---|" + "---|" * len(columns)]
+        bins = [(f"< {high:g}" if low == -math.inf else f">= {low:g}" if high == math.inf
+                 else f"{low:g} to {high:g}",
+                 [r for r in known if low <= value(r) < high])
+                for low, high in itertools.pairwise(bounds)]
+        for name, inside in [*bins, ("all", known)]:
+            if not inside:
+                continue
+            ok = [r for r in inside if r["status"] == "ok"
+                  and not math.isnan(r["horizontal_max"])]
+            error = np.array([r["horizontal_max"] for r in ok])
+            rates = np.array([r["thrust_rate_r"] for r in ok])
+            cells = [str(len(inside))]
+            if error.size:
+                cells += [f"{np.median(error):.3f}", f"{np.percentile(error, 95):.3f}",
+                          f"{error.max():.3f}"]
+            else:
+                cells += ["-", "-", "-"]
+            cells += [f"{100 * np.sum(error < t) / len(inside):.1f} %" for t in thresholds]
+            cells.append(f"{np.median(rates):.0f}" if rates.size else "-")
+            if rate_bound is not None:
+                cells.append(f"{100 * np.sum(rates <= rate_bound) / len(inside):.1f} %")
+            name = f"**{name}**" if name == "all" else name
+            lines.append(f"| {name} | " + " | ".join(cells) + " |")
+        parts.append("\n".join(lines))
+    return "\n\n".join(parts) + "\n"
 
 
 def worse_runs(rows: list[dict], system: str, reference: str) -> list[int]:
