@@ -1,8 +1,9 @@
 """Benchmark of the paper's system (make bench): our master (Gauss-Seidel, Jacobi),
 libcosim on the same FMUs, and the in-process loop of the pure cores; the same for the
 native system (systems/paper_native.ssd: the C plant, controller and reference) and the
-whole `auv-fmi run` of both; both systems with crash isolation (master.isolation); ratios,
-cost against the horizon, peak memory of a 3600 s run, and where the time goes.
+whole `auv-fmi run` of both; both systems with crash isolation (master.isolation); the
+realistic loop's C twins and its 400-run Monte Carlo against LOS + PID (docs/realism.md);
+ratios, cost against the horizon, peak memory of a 3600 s run, and where the time goes.
 
 Prints figures only; nothing here is a pass/fail test (timings on a shared machine vary).
 Usage: python benchmarks/bench.py [--repeats 3] [--horizon 300] [--quick]
@@ -30,7 +31,14 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 SYSTEM = ROOT / "systems" / "paper.ssd"
 NATIVE = ROOT / "systems" / "paper_native.ssd"
 REALISTIC_NATIVE = ROOT / "systems" / "realistic_native.ssd"
+REALISTIC_LOSPID_NATIVE = ROOT / "systems" / "realistic_lospid_native.ssd"
 STEP = 0.01
+#: the realistic loop's Monte Carlo of docs/realism.md (masses, disturbances, seeds)
+MONTE_CARLO = ["--samples", "200", *[a for name in ("m_u", "m_v", "m_r", "m_w")
+                                     for a in ("--vary", f"plant.{name}=-30%:+30%")],
+               *[a for name in ("delta_u", "delta_v", "delta_w")
+                 for a in ("--vary", f"plant.{name}=x0.5:x2")],
+               "--vary", "sensors.seed=1:100000", "--vary", "current.seed=1:100000"]
 
 
 def timed(function) -> float:
@@ -108,6 +116,21 @@ def master_final(system: Path, stop: float, outputs: list[str], record_all: bool
     results = simulate(system, stop_time=stop, record=None if record_all else outputs)
     wall = time.perf_counter() - began
     return 1e6 * wall / round(stop / STEP), [float(results[n][-1]) for n in outputs]
+
+
+def monte_carlo(seed: int = 1, workers: int = 2) -> tuple[float, str]:
+    """The 400 runs of docs/realism.md's comparison (the 200 parameter sets on
+    systems/realistic_native.ssd and systems/realistic_lospid_native.ssd): the sweep's
+    own wall time and its line on the sets ARC does not lead."""
+    command = [str(Path(sys.executable).with_name("auv-fmi")), "sweep",
+               str(REALISTIC_NATIVE), "--system", str(REALISTIC_LOSPID_NATIVE), *MONTE_CARLO,
+               "--seed", str(seed), "--workers", str(workers), "-q"]
+    with tempfile.TemporaryDirectory() as folder:
+        done = subprocess.run([*command, "--out", folder], capture_output=True, text=True,
+                              check=True)
+    wall = float(re.search(r"(\d+) runs in ([\d.]+) s wall", done.stdout).group(2))
+    lead = re.search(r"Runs in which .*?: (\d+)", done.stdout).group(1)
+    return wall, f"ARC not ahead of LOS + PID on {lead} of 200 sets"
 
 
 def median_time(make, repeats: int) -> float:
@@ -261,6 +284,9 @@ def main() -> int:
         wall = measure_wall()
         print(f"{name:34s} {wall:9.2f} {1e6 * wall / steps:9.1f}")
     if not args.quick:
+        wall, lead = monte_carlo()
+        print(f"{'(p) Monte Carlo, ARC and LOS + PID':34s} {wall:9.2f}  400 runs of 300 s on 2 "
+              f"workers ({wall / 400:.2f} s per run), seed 1: {lead}")
         print("\ncost against the horizon, (a) Gauss-Seidel:")
         base = None
         for horizon in (100.0, 300.0, 1000.0):
