@@ -26,6 +26,7 @@ import numpy as np
 
 from master.compiled import compiled
 from master.errors import Interrupted
+from master.timing import communication_times
 
 CHUNK = 1024
 ENABLED = os.environ.get("MASTER_HOT_LOOP", "1") != "0"
@@ -235,8 +236,6 @@ class HotLoop:
 
     def advance(self, recorder, first: int, last: int) -> None:
         """Macro steps ``first`` .. ``last - 1``, as Simulation.advance."""
-        from master.simulation import communication_times
-
         simulation, s = self.simulation, self.simulation.settings
         run = library().hot_advance
         self._into_ring(recorder)

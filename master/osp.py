@@ -28,6 +28,7 @@ from urllib.parse import unquote, urlparse
 from lxml import etree
 
 from master.errors import SystemFileError
+from master.ssp_xml import parse_xml
 from master.system import Component, Connection, Endpoint, SystemDescription
 from master.validation import boolean_text
 
@@ -40,8 +41,6 @@ def is_osp_file(path: Path) -> bool:
     """True if ``path`` is an OspSystemStructure.xml (by its root element)."""
     if path.suffix.lower() != ".xml":
         return False
-    from master.ssp import parse_xml
-
     return etree.QName(parse_xml(path)).localname == "OspSystemStructure"
 
 
@@ -111,9 +110,7 @@ class Groups:
         self.groups: dict[str, tuple[list[str], list[str]]] = {}
         if path is None:
             return
-        from master.ssp import parse_xml
-
-        root = parse_xml(path)
+            root = parse_xml(path)
         top = next((e for e in root.iter() if isinstance(e.tag, str)
                     and etree.QName(e).localname == "VariableGroups"), None)
         for group in [e for e in top if isinstance(e.tag, str)] if top is not None else []:
@@ -189,8 +186,6 @@ def _causalities(fmu: Path) -> dict[str, str]:
 
 def read_osp(path: Path) -> SystemDescription:
     """The system of an OspSystemStructure.xml (or of a folder that holds one)."""
-    from master.ssp import parse_xml
-
     path = Path(path)
     if path.is_dir():
         path = path / FILE_NAME

@@ -12,7 +12,6 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
 from fmpy import extract
 
 from master import hotloop
@@ -21,6 +20,7 @@ from master.inputs import InputSeries
 from master.recorder import Recorder
 from master.slaves import Slave, ValueBuffer
 from master.system import Endpoint, SystemDescription
+from master.timing import communication_time
 from master.validation import FLOATS, CheckedSystem, check_scalar
 
 ALGORITHMS = ("gauss-seidel", "jacobi")
@@ -67,34 +67,6 @@ class Settings:
     def time(self, k: int) -> float:
         """Communication point k, see :func:`communication_time`."""
         return communication_time(k, self.start_time, self.step)
-
-
-def nanosecond_grid(start: float, step: float) -> tuple[int, int] | None:
-    """(start, step) in whole nanoseconds, or None when they are not whole nanoseconds."""
-    start_ns, step_ns = round(start * 1e9), round(step * 1e9)
-    if start_ns / 1e9 == start and step_ns / 1e9 == step and abs(start_ns) < 2**53:
-        return start_ns, step_ns
-    return None
-
-
-def communication_time(k: int, start: float, step: float) -> float:
-    """t_k = start + k step, computed on an integer nanosecond grid when start and step are
-    whole nanoseconds (as libcosim does): t_k is then the double nearest to the exact
-    decimal time (22.65, not 22.650000000000002), with no accumulated round-off, and the
-    same instants as other masters that count in nanoseconds."""
-    grid = nanosecond_grid(start, step)
-    if grid is not None:
-        return (grid[0] + k * grid[1]) / 1e9
-    return start + k * step
-
-
-def communication_times(first: int, last: int, start: float, step: float) -> np.ndarray:
-    """t_first .. t_last (both included), each what :func:`communication_time` gives, in
-    one NumPy operation on the nanosecond grid (int64, while it is exact)."""
-    grid = nanosecond_grid(start, step)
-    if grid is not None and abs(grid[0]) + last * abs(grid[1]) < 2**53:
-        return (grid[0] + np.arange(first, last + 1, dtype=np.int64) * grid[1]) / 1e9
-    return np.array([communication_time(k, start, step) for k in range(first, last + 1)])
 
 
 def make_settings(system: SystemDescription, start_time: float | None, stop_time: float | None,

@@ -9,7 +9,6 @@ access, and archives are unpacked only inside the run's own folder.
 
 from __future__ import annotations
 
-import functools
 import math
 import zipfile
 from pathlib import Path, PurePosixPath
@@ -17,69 +16,17 @@ from pathlib import Path, PurePosixPath
 from lxml import etree
 
 from master.errors import SystemFileError
+from master.osp import FILE_NAME, is_osp_file, read_osp
+from master.ssp_xml import NS, parse_xml
 from master.system import Component, Connection, Connector, Endpoint, SystemDescription
 from master.validation import Text, boolean_text
 
-NS = {
-    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
-    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
-    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
-}
 #: ``ssc:Annotation`` type of the master's settings in a system file. Its one child element
 #: (any name) may carry ``stepSize`` (the communication step; SSP 1.0 has no place for it)
 #: and ``order`` (the Gauss-Seidel order, component names separated by spaces or commas).
 ANNOTATION_TYPE = "org.auv-fmi.master"
 CONNECTOR_TYPES = ("Real", "Integer", "Boolean", "String", "Enumeration", "Binary")
 MAX_ARCHIVE_BYTES = 4 << 30  # refuse archives that unpack to more than 4 GiB
-
-
-def _parser() -> etree.XMLParser:
-    return etree.XMLParser(resolve_entities=False, no_network=True, load_dtd=False,
-                           dtd_validation=False, huge_tree=False, remove_comments=True)
-
-
-def parse_xml(path: Path, schema: str | None = None) -> etree._Element:
-    """Parse ``path`` safely; reject DTDs; validate against an SSP schema of fmpy."""
-    try:
-        with open(path, "rb") as f:
-            head = f.read(1 << 20)
-    except OSError as error:
-        raise SystemFileError(f"{path}: cannot read: {error}") from None
-    if b"<!DOCTYPE" in head.upper():  # before parsing: no DTD, no entity of any kind
-        raise SystemFileError(f"{path}: a DOCTYPE (DTD, entity declarations) is not allowed "
-                              "in SSP files")
-    try:
-        tree = etree.parse(str(path), _parser())
-    except OSError as error:
-        raise SystemFileError(f"{path}: cannot read: {error}") from None
-    except etree.XMLSyntaxError as error:
-        raise SystemFileError(f"{path}: not well-formed XML: {error}") from None
-    if tree.docinfo.doctype:
-        raise SystemFileError(f"{path}: a DOCTYPE (DTD, entity declarations) is not allowed "
-                              "in SSP files")
-    root = tree.getroot()
-    if schema is not None:
-        validator = _schema(schema)
-        if not validator.validate(root):
-            problems = [f"line {e.line}: {_short(e.message)}" for e in validator.error_log]
-            raise SystemFileError(f"{path}: does not follow the SSP 1.0 schema ({schema}): "
-                                  + "; ".join(problems[:5]))
-    return root
-
-
-@functools.cache
-def _schema(name: str) -> etree.XMLSchema:
-    """The SSP 1.0 schema ``name`` that fmpy ships, parsed once."""
-    import fmpy.ssp
-
-    return etree.XMLSchema(file=str(Path(fmpy.ssp.__file__).parent / "schema" / name))
-
-
-def _short(message: str) -> str:
-    """A schema message with the SSP namespaces written as their usual prefixes."""
-    for prefix, uri in NS.items():
-        message = message.replace(f"{{{uri}}}", f"{prefix}:")
-    return message
 
 
 def extract_archive(archive: Path, folder: Path) -> Path:
@@ -310,8 +257,6 @@ def read_system(path: Path, workdir: Path) -> SystemDescription:
     alone (:func:`read_fmu`), or the Open Simulation Platform's OspSystemStructure.xml
     (or a folder with one; master.osp)."""
     path = Path(path)
-    from master.osp import FILE_NAME, is_osp_file, read_osp
-
     if path.is_dir() and (path / FILE_NAME).is_file():  # as libcosim: the folder of one
         return read_osp(path)
     if not path.is_file():
