@@ -34,7 +34,7 @@ $(THIRD_PARTY)/.fetched: | $(STAMP)
 
 third-party: $(THIRD_PARTY)/.fetched
 
-# Cross-compilers for the C FMUs' other platforms (auv_fmi.build.CROSS_TARGETS) and the
+# Cross-compilers for the C FMUs' other platforms (auv_fmi.packaging.build.CROSS_TARGETS) and the
 # emulators their tests step them in (wine64 for win64, qemu-user for aarch64;
 # docs/importing.md): make test installs them with apt-get, in one call, when they are
 # missing and it runs as root; otherwise their tests skip with one line naming the package.

@@ -36,7 +36,7 @@ def _fail(command: str, error: Exception, code: int = 1) -> int:
 
 # ---------------------------------------------------------------------------- build
 def _build(args: argparse.Namespace) -> int:
-    from auv_fmi.build import BuildError, build_all
+    from auv_fmi.packaging.build import BuildError, build_all
 
     try:
         for fmu in build_all(Path(args.out), status_bridge=args.status_bridge):
@@ -110,7 +110,7 @@ STRICT_HELP = ("refuse an FMU whose modelDescription.xml breaks a rule of the FM
 
 
 def _run(args: argparse.Namespace) -> int:
-    from auv_fmi.progress import ProgressBar
+    from auv_fmi.running.progress import ProgressBar
     from master import simulate
     from master.csv_stream import CsvStreamError
     from master.errors import Interrupted, MasterError, SimulationError
@@ -123,7 +123,7 @@ def _run(args: argparse.Namespace) -> int:
         return _fail("run", ValueError("give a system file (.ssd, .ssp or .fmu)"), 2)
     refused: tuple = ()  # errors that mean "cannot be run this way": exit 2
     if args.in_process:
-        from auv_fmi.in_process import InProcessError, simulate
+        from auv_fmi.running.in_process import InProcessError, simulate
 
         refused = (InProcessError,)
     refused_timeouts = _timeouts_refused("run", args, args.in_process)
@@ -219,7 +219,7 @@ def _report(out: Path, window: tuple[float, float | None] | None = None,
             run: tuple | None = None) -> int:
     """Metrics of the run in ``out``, from ``run`` = (results, parameter values) when
     given, else from its results.csv and run.json."""
-    from auv_fmi.report import run_metrics, summary, write_metrics
+    from auv_fmi.running.report import run_metrics, summary, write_metrics
 
     try:
         results, parameters = run if run is not None else _load(out)
@@ -236,8 +236,8 @@ def _report(out: Path, window: tuple[float, float | None] | None = None,
 
 
 def _plot(args: argparse.Namespace) -> int:
-    from auv_fmi.plots import plot_all
-    from auv_fmi.report import true_values
+    from auv_fmi.running.plots import plot_all
+    from auv_fmi.running.report import true_values
 
     out = Path(args.dir)
     try:
@@ -250,7 +250,7 @@ def _plot(args: argparse.Namespace) -> int:
 
 
 def _pack(args: argparse.Namespace) -> int:
-    from auv_fmi.pack import pack
+    from auv_fmi.packaging.pack import pack
     from master.errors import MasterError
 
     try:
@@ -313,7 +313,7 @@ def _check_platforms(args: argparse.Namespace) -> int:
 
 
 def _info(args: argparse.Namespace) -> int:
-    from auv_fmi.api import describe
+    from auv_fmi.running.api import describe
     from master.errors import MasterError
 
     try:
@@ -349,7 +349,7 @@ def _component_step(text: str) -> tuple[str, float]:
 
 
 def _window(text: str) -> tuple[float, float | None]:
-    from auv_fmi.metrics import parse_window
+    from auv_fmi.running.metrics import parse_window
 
     try:
         return parse_window(text)
@@ -358,7 +358,7 @@ def _window(text: str) -> tuple[float, float | None]:
 
 
 def _variation(text: str):
-    from auv_fmi.sweep.sampling import parse_variation
+    from auv_fmi.studies.sweep.sampling import parse_variation
 
     try:
         return parse_variation(text)
@@ -383,7 +383,7 @@ def sweep_tables(parser: argparse.ArgumentParser) -> None:
 
 def _sweep_summary(rows: list[dict], names: list[str], args: argparse.Namespace) -> str:
     """The summary tables of a sweep's rows, with the --by tables."""
-    from auv_fmi.sweep.report import parse_split, split_table, summary_tables
+    from auv_fmi.studies.sweep.report import parse_split, split_table, summary_tables
 
     thresholds = args.threshold or [0.02]
     text = summary_tables(rows, names, thresholds[0])
@@ -403,7 +403,7 @@ def _report_command(args: argparse.Namespace) -> int:
                 f"{out} holds no runs.csv: --threshold, --by and --yaw-rate-bound are for "
                 "a sweep's folder"), 2)
         return _report(out, args.window)
-    from auv_fmi.sweep.report import read_runs
+    from auv_fmi.studies.sweep.report import read_runs
 
     try:
         rows = read_runs(out / "runs.csv")
@@ -420,9 +420,9 @@ def _report_command(args: argparse.Namespace) -> int:
 
 
 def _sweep(args: argparse.Namespace) -> int:
-    from auv_fmi import sweep as sweeping
-    from auv_fmi.progress import ProgressBar
-    from auv_fmi.sweep.report import parse_split, plot_sweep, write_runs
+    from auv_fmi.running.progress import ProgressBar
+    from auv_fmi.studies import sweep as sweeping
+    from auv_fmi.studies.sweep.report import parse_split, plot_sweep, write_runs
     from master.errors import MasterError
 
     # dask sets its loggers to info when it is imported: follow -v/-q instead
@@ -502,7 +502,7 @@ def _sweep(args: argparse.Namespace) -> int:
 
 
 def _realism(args: argparse.Namespace) -> int:
-    from auv_fmi import realism
+    from auv_fmi.studies import realism
 
     if args.workers < 1 or args.stop_time <= 60.0:
         return _fail("realism", ValueError("give --workers >= 1 and a --stop-time above "
@@ -512,7 +512,7 @@ def _realism(args: argparse.Namespace) -> int:
 
 
 def _ablation(args: argparse.Namespace) -> int:
-    from auv_fmi import ablation
+    from auv_fmi.studies import ablation
 
     which = "vehicles" if args.vehicles else "cases"
     table = ablation.table(ablation.run_all(workers=args.workers, table=which))
@@ -523,7 +523,7 @@ def _ablation(args: argparse.Namespace) -> int:
 
 
 def _plant_demo(args: argparse.Namespace) -> int:
-    from auv_fmi import plant_demo
+    from auv_fmi.studies import plant_demo
 
     fmu = Path(args.fmu)
     if not fmu.is_file():

@@ -26,7 +26,7 @@ import tempfile
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "benchmarks"))
 SYSTEM = ROOT / "systems" / "paper.ssd"
 NATIVE = ROOT / "systems" / "paper_native.ssd"
@@ -88,7 +88,7 @@ def cli_run_wall(system: Path, stop: float) -> float:
 
 
 def in_process_run(stop: float):
-    from auv_fmi.closed_loop import Scenario, simulate
+    from auv_fmi.studies.closed_loop import Scenario, simulate
 
     return lambda: simulate(Scenario(stop_time=stop, step=STEP))
 

@@ -18,7 +18,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from auv_fmi.build import C_FMUS, c_fmu_version, with_fmi3_editions  # noqa: E402
+from auv_fmi.packaging.build import C_FMUS, c_fmu_version, with_fmi3_editions  # noqa: E402
 from auv_fmi.runners.native import missing_tools  # noqa: E402
 from auv_fmi.runners.platforms import compare, run_alone, run_loop  # noqa: E402
 

@@ -22,8 +22,8 @@ VARY = ("plant.m_u=-30%:+30%", "plant.m_v=-30%:+30%", "plant.delta_u=x0.5:x2")
 
 
 def sweep_wall(workers: int, runs: int, stop_time: float) -> tuple[float, list[dict]]:
-    from auv_fmi.sweep import RunSettings, cluster, execute, plan
-    from auv_fmi.sweep.sampling import parse_variation
+    from auv_fmi.studies.sweep import RunSettings, cluster, execute, plan
+    from auv_fmi.studies.sweep.sampling import parse_variation
 
     sweep = plan([SYSTEM], [parse_variation(v) for v in VARY], runs, seed=1,
                  settings=RunSettings(stop_time=stop_time))

@@ -32,7 +32,6 @@ from controller_fmu.crab import (
     sideslip_weight,
     sway_force,
 )
-from controller_fmu.design import derive
 from controller_fmu.filters import CommandFilter, RegressionFilter
 from controller_fmu.guidance import (
     blend_angles,
@@ -44,7 +43,7 @@ from controller_fmu.guidance import (
     soft_switch,
     wrap,
 )
-from controller_fmu.parameters import THETA_NAMES, ARCParameters
+from controller_fmu.parameters import THETA_NAMES, ARCParameters, derive
 from fmu_common.validate import InputError
 
 STATE_INPUTS = ("x", "y", "z", "psi", "u", "v", "r", "w")

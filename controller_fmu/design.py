@@ -2,18 +2,16 @@
 nominal model (m_u, m_v, m_r, m_w, W, the damping) and its thrust limits.
 
 Every parameter listed in :data:`DERIVED` whose value is 0 (for a pair of bounds: both 0)
-is derived here; a value set explicitly wins. The formulas, their reasoning and a worked
-example are in docs/controller.md ("Gains from the vehicle"). For the default vehicle and
-thrust limits they give exactly the gains tuned for the paper scenario.
+is derived here (controller_fmu.parameters.derive puts the values in); a value set
+explicitly wins. The formulas, their reasoning and a worked example are in
+docs/controller.md ("Gains from the vehicle"). For the default vehicle and thrust limits
+they give exactly the gains tuned for the paper scenario.
 """
 
 from __future__ import annotations
 
-from dataclasses import asdict, replace
-from typing import TYPE_CHECKING
-
-if TYPE_CHECKING:  # parameters imports this module
-    from controller_fmu.parameters import ARCParameters
+from dataclasses import asdict
+from typing import Any
 
 THETA_NAMES = ("m_u", "m_v", "m_r", "m_w", "W", "sigma_u", "sigma_v", "sigma_r", "sigma_w")
 MASSES = ("m_u", "m_v", "m_r", "m_w")
@@ -57,8 +55,9 @@ DERIVED = (tuple(PER_MASS) + tuple(DELTA_SHARE)
            + tuple(f"Gamma0_{n}" for n in THETA_NAMES))
 
 
-def pending(params: ARCParameters) -> list[str]:
-    """The derivable parameters still at 0 (bounds: pairs at 0, 0)."""
+def pending(params: Any) -> list[str]:
+    """The derivable parameters of ``params`` (an ARCParameters) still at 0 (bounds:
+    pairs at 0, 0)."""
     values = asdict(params)
     names = [n for n in DERIVED if values[n] == 0.0]
     for name in SIGMA_SHARE:  # a single bound at 0 is a value, not a request
@@ -68,8 +67,9 @@ def pending(params: ARCParameters) -> list[str]:
     return names
 
 
-def derived_values(params: ARCParameters) -> dict[str, float]:
-    """Every derivable parameter's formula value for ``params``' vehicle and limits."""
+def derived_values(params: Any) -> dict[str, float]:
+    """Every derivable parameter's formula value for the vehicle and limits of ``params``
+    (an ARCParameters)."""
     p = asdict(params)
     values = {gain: per_mass * p[GAIN_MASS[gain]] for gain, per_mass in PER_MASS.items()}
     values |= {name: share * p[limit] for name, (limit, share) in DELTA_SHARE.items()}
@@ -84,18 +84,3 @@ def derived_values(params: ARCParameters) -> dict[str, float]:
     values |= {f"Gamma0_{n}": g for n, g in GAMMA0.items()}
     values["Gamma0_m_r"] = GAMMA0_M_R_PER_LENGTH2 * p["m_r"] / p["m_u"]
     return values
-
-
-def derive(params: ARCParameters) -> ARCParameters:
-    """``params`` with every pending parameter replaced by its formula value."""
-    names = pending(params)
-    if not names:
-        return params
-    from fmu_common.validate import ParameterError
-
-    values = derived_values(params)
-    try:
-        return replace(params, **{name: values[name] for name in names})
-    except ParameterError as error:
-        raise ParameterError(f"{error} (parameters left at 0 are derived from the vehicle "
-                             "model, docs/controller.md)") from None

@@ -11,9 +11,9 @@ projection (32), and an initial covariance ``Gamma0_<name>`` (diagonal).
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass, fields, replace
 
-from controller_fmu.design import DERIVED, THETA_NAMES, pending
+from controller_fmu.design import DERIVED, THETA_NAMES, derived_values, pending
 from fmu_common.validate import ParameterError, finite, nonnegative, positive
 
 BOOLEAN_NAMES = ("adaptation", "robust", "cross_track", "crab_compensation",
@@ -32,7 +32,7 @@ _ZERO_ALLOWED = {"mu", "kappa", "alpha_u_min", "k_u", "k_uu", "k_v", "k_vv", "k_
 def value_check(name: str):
     """The check a number parameter ``name`` gets: finite (any sign), nonnegative (0 is
     derived or allowed) or positive (fmu_common.validate). ARCControllerC makes the same
-    (auv_fmi.c_model writes this classification into its header)."""
+    (auv_fmi.packaging.c_model writes this classification into its header)."""
     if name in _SIGNED:
         return finite
     return nonnegative if name in _ZERO_ALLOWED else positive
@@ -167,7 +167,7 @@ class ARCParameters:
                                  "must be at most 1 (1: the paper's law)")
         if self.crab_max >= 1.5:
             raise ParameterError(f"parameter crab_max = {self.crab_max} must be below 1.5 rad")
-        if pending(self):  # checked once derived (controller_fmu.design.derive)
+        if pending(self):  # checked once derived (derive)
             return
         for name in THETA_NAMES:
             low, high = values[f"{name}_min"], values[f"{name}_max"]
@@ -305,3 +305,17 @@ def _description(name: str) -> str:
             theta = name[: -len(suffix)]
             return f"{text} {theta} [{THETA_UNITS[theta]}]"
     raise KeyError(name)
+
+
+def derive(params: ARCParameters) -> ARCParameters:
+    """``params`` with every pending parameter replaced by its formula value
+    (controller_fmu.design)."""
+    names = pending(params)
+    if not names:
+        return params
+    values = derived_values(params)
+    try:
+        return replace(params, **{name: values[name] for name in names})
+    except ParameterError as error:
+        raise ParameterError(f"{error} (parameters left at 0 are derived from the vehicle "
+                             "model, docs/controller.md)") from None

@@ -1,6 +1,6 @@
 /*
  * The parameter checks of fmu_common/validate.py (finite, nonnegative, positive) for a C
- * FMU whose variables header lists them (CHECK[N_VARIABLES], written by auv_fmi.c_model
+ * FMU whose variables header lists them (CHECK[N_VARIABLES], written by auv_fmi.packaging.c_model
  * from the Python core's parameter class): run in value-reference order, which is the
  * order the Python core checks them in, with the same messages; and validate.check_inputs.
  * Include after the variables header.

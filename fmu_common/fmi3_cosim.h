@@ -1,6 +1,6 @@
 /*
  * The FMI 3.0 co-simulation interface of the project's C FMUs, for their FMI 3.0 editions
- * (AUVPlantC3, ARCControllerC3, ...; written by auv_fmi.fmi3_edition): the twin of
+ * (AUVPlantC3, ARCControllerC3, ...; written by auv_fmi.packaging.fmi3_edition): the twin of
  * fmi2_cosim.h over the same model code, with the same instances, checks, messages and
  * FMU state (a copy of Data, serialised as its bytes).
  *

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from auv_fmi.build import COMMON, FmuSpec, build_all
+from auv_fmi.packaging.build import COMMON, FmuSpec, build_all
 from tests.fmu_tools import Instance
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -19,11 +19,11 @@ DATA = Path(__file__).parent / "data"
 def fmu_dir(tmp_path_factory) -> Path:
     """A folder with every FMU that ``auv-fmi build`` makes, from this checkout: its
     ``fmus/`` when a full build made it from the current sources (``make test`` builds
-    it first; auv_fmi.build.is_current), else built once per test session, also when
+    it first; auv_fmi.packaging.build.is_current), else built once per test session, also when
     pytest-xdist runs it in several processes (the first builds under a lock in the
     session's shared temporary folder, the others wait for it and use the same FMUs).
     No test modifies them."""
-    from auv_fmi.build import is_current
+    from auv_fmi.packaging.build import is_current
 
     if is_current(ROOT / "fmus"):
         return ROOT / "fmus"

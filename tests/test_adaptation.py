@@ -8,8 +8,7 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
 from controller_fmu.adaptation import RLSEstimator, project, regression
-from controller_fmu.design import derive
-from controller_fmu.parameters import ARCParameters
+from controller_fmu.parameters import ARCParameters, derive
 
 P = derive(ARCParameters())
 LOW, HIGH = np.array(P.vector("_min")), np.array(P.vector("_max"))

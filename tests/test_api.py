@@ -12,7 +12,7 @@ import pytest
 from fmpy.simulation import Input
 
 import auv_fmi
-from auv_fmi.build import build_c_fmu, have_c_toolchain
+from auv_fmi.packaging.build import build_c_fmu, have_c_toolchain
 from master.errors import MasterError
 from master.inputs import InputSeries
 from master.system import Endpoint
@@ -56,7 +56,7 @@ def test_one_fmu_is_named_as_fmpy_names_it_and_gives_fmpys_result(lab):
 def test_inputs_are_interpolated_as_fmpy_interpolates_them(lab):
     signals = np.array([(0.0, 0.0, 1), (0.35, 2.0, 1), (0.35, 4.0, 5), (1.0, -1.0, 7)],
                        dtype=[("time", float), ("a.r_in", float), ("a.i_in", np.int32)])
-    checked = auv_fmi.api.Runner(lab / "AllTypes.fmu").checked
+    checked = auv_fmi.running.api.Runner(lab / "AllTypes.fmu").checked
     checked.variables["a"] = checked.variables.pop("AllTypes")  # name the component "a"
     series = InputSeries(signals, checked, set())
     times, table = signals["time"], np.stack([signals["a.r_in"]])
@@ -114,3 +114,13 @@ def test_variables_of_a_system_apply_its_bindings(paper_ssd):
     assert {r["component"] for r in rows} == {"reference", "controller", "plant"}
     m_u = next(r for r in rows if r["component"] == "plant" and r["name"] == "m_u")
     assert m_u["value"] == 215.0 and m_u["unit"] == "kg"
+
+
+def test_the_public_names_are_at_the_top_of_the_package():
+    """auv_fmi.simulate, auv_fmi.Runner and the rest stay where users import them, whatever
+    the package's layout inside."""
+    import master
+
+    assert auv_fmi.Runner is master.Runner
+    for name in auv_fmi.__all__:
+        assert callable(getattr(auv_fmi, name)) or name == "__version__", name

@@ -1,12 +1,19 @@
-"""auv_fmi.build.source_digest and is_current: the test session uses the checkout's fmus/
+"""auv_fmi.packaging.build.source_digest and is_current: the test session uses the checkout's fmus/
 only when a full build made it from the sources as they are now."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from auv_fmi import build
-from auv_fmi.build import C_FMUS, DIGEST, FMUS, have_c_toolchain, is_current, source_digest
+from auv_fmi.packaging import build
+from auv_fmi.packaging.build import (
+    C_FMUS,
+    DIGEST,
+    FMUS,
+    have_c_toolchain,
+    is_current,
+    source_digest,
+)
 
 
 def tree(root: Path) -> Path:

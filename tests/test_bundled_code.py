@@ -1,7 +1,7 @@
 """Every FMU runs the code it carries, even in a Python process that already imported the
 project's packages from elsewhere (all pythonfmu FMUs in a process share one interpreter
 and its sys.modules): auv-fmi build bundles the packages under names tagged with a hash
-of their content (auv_fmi.build.bundle)."""
+of their content (auv_fmi.packaging.build.bundle)."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import shutil
 import sys
 import zipfile
 
-from auv_fmi.build import COMMON, ROOT, FmuSpec, build_all
+from auv_fmi.packaging.build import COMMON, ROOT, FmuSpec, build_all
 from tests.fmu_tools import Instance
 
 

@@ -14,8 +14,8 @@ from pathlib import Path
 import pytest
 from fmpy import read_model_description
 
-from auv_fmi.build import C_FMUS, FMUS, ROOT, have_c_toolchain
 from auv_fmi.cli import parser
+from auv_fmi.packaging.build import C_FMUS, FMUS, ROOT, have_c_toolchain
 from master.results import read_csv
 from tests.fmu_tools import AUV_FMI, auv_fmi
 
@@ -134,7 +134,7 @@ def test_the_libcosim_recipe_is_quiet(paper_ssd, tmp_path):
 
 
 def test_importing_md_counts_the_controllers_variables(fmu_dir):
-    from auv_fmi.api import variables
+    from auv_fmi.running.api import variables
 
     rows = variables(fmu_dir / "ARCController.fmu")
     page = (ROOT / "docs" / "importing.md").read_text()

@@ -3,7 +3,7 @@ disturbances.
 
 The runs are the C twins' (systems/paper_native.ssd: 300 s in about 0.3 s against 20 s
 for the Python cores), each scenario set through the system file
-(auv_fmi.closed_loop.scenario_parameters); without a C compiler, the Python cores'
+(auv_fmi.studies.closed_loop.scenario_parameters); without a C compiler, the Python cores'
 in-process loop. What ties the two: the twins are the Python cores within 1e-9 m in
 closed loop (tests/test_native_controller.py, six cases), the cores' in-process loop is
 the pythonfmu co-simulation's at every step (tests/test_paper_system.py), and here the
@@ -16,11 +16,11 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from auv_fmi.build import have_c_toolchain
-from auv_fmi.closed_loop import Scenario, scenario_parameters, simulate, with_parameters
-from auv_fmi.metrics import tracking_metrics
+from auv_fmi.packaging.build import have_c_toolchain
+from auv_fmi.running.metrics import tracking_metrics
+from auv_fmi.studies.closed_loop import Scenario, scenario_parameters, simulate, with_parameters
 from controller_fmu import THETA_NAMES, ARCParameters
-from controller_fmu.design import derive
+from controller_fmu.parameters import derive
 from plant_fmu.core import Disturbance
 from reference_fmu.core import Helix
 

@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from auv_fmi.closed_loop import Scenario, simulate
+from auv_fmi.studies.closed_loop import Scenario, simulate
 from controller_fmu import OUTPUTS, REFERENCE_INPUTS, STATE_INPUTS
 from plant_fmu.core import STATE_NAMES
 from reference_fmu.core import OUTPUT_NAMES

@@ -10,15 +10,15 @@ import math
 import numpy as np
 import pytest
 
-from auv_fmi.realistic import REALISTIC_ARC
+from auv_fmi.studies.realistic import REALISTIC_ARC
 from controller_fmu import ARCController, ARCParameters, bandwidth
 from controller_fmu.crab import (
     course_lookahead,
     sideslip_filter_bandwidth,
     sideslip_weight,
 )
-from controller_fmu.design import derive
 from controller_fmu.guidance import path_course, sideslip, sideslip_rate
+from controller_fmu.parameters import derive
 from fmu_common.validate import ParameterError
 from reference_fmu.core import Helix
 

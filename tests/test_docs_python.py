@@ -7,7 +7,7 @@ import contextlib
 import io
 import re
 
-from auv_fmi.build import ROOT
+from auv_fmi.packaging.build import ROOT
 
 PAGE = ROOT / "docs" / "python.md"
 

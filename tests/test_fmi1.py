@@ -13,7 +13,7 @@ import fmpy
 import numpy as np
 import pytest
 
-from auv_fmi.build import build_c_fmu, build_fmi1_fmu, have_c_toolchain
+from auv_fmi.packaging.build import build_c_fmu, build_fmi1_fmu, have_c_toolchain
 from master import Runner, simulate
 from master.errors import SimulationError, SystemFileError
 from tests.fmu_tools import component, write_system

@@ -13,8 +13,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from auv_fmi.build import ROOT, build_c_fmu, have_c_toolchain
-from auv_fmi.metrics import tracking_metrics
+from auv_fmi.packaging.build import ROOT, build_c_fmu, have_c_toolchain
+from auv_fmi.running.metrics import tracking_metrics
 from master import simulate
 from master.errors import MasterError, SystemFileError
 from master.results import read_csv

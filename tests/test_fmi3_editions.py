@@ -1,4 +1,4 @@
-"""The FMI 3.0 editions of the C FMUs (auv_fmi.fmi3_edition: AUVPlantC3, ARCControllerC3,
+"""The FMI 3.0 editions of the C FMUs (auv_fmi.packaging.fmi3_edition: AUVPlantC3, ARCControllerC3,
 ...): descriptions that say what the FMI 2.0 ones say, value references plus one; the
 same results as the FMI 2.0 editions in the paper's and the realistic loop's systems; the
 same messages; FMU state, Int32 and Boolean variables, the time variable; clean under
@@ -16,8 +16,14 @@ from fmpy import extract, read_model_description
 from fmpy.fmi3 import FMU3Slave, fmi3FMUState
 from fmpy.validation import validate_fmu
 
-from auv_fmi.build import C_FMUS, FMI3_EDITIONS, ROOT, have_c_toolchain, with_fmi3_editions
-from auv_fmi.fmi3_edition import EditionError, model_description
+from auv_fmi.packaging.build import (
+    C_FMUS,
+    FMI3_EDITIONS,
+    ROOT,
+    have_c_toolchain,
+    with_fmi3_editions,
+)
+from auv_fmi.packaging.fmi3_edition import EditionError, model_description
 from master import simulate
 from master.errors import MasterError
 
@@ -60,7 +66,7 @@ def test_a_description_the_edition_cannot_translate_is_refused():
 
 def test_paper_native_fmi3_is_paper_native_with_the_editions():
     """systems/paper_native_fmi3.ssd is systems/paper_native.ssd with the FMI 3.0
-    editions (auv_fmi.build.with_fmi3_editions), its name and first comment aside."""
+    editions (auv_fmi.packaging.build.with_fmi3_editions), its name and first comment aside."""
     def body(text: str) -> str:
         return re.sub(r"<!--.*?-->", "", text, count=1, flags=re.DOTALL)
 

@@ -12,7 +12,7 @@ import fmpy
 import numpy as np
 import pytest
 
-from auv_fmi.build import build_c_fmu, have_c_toolchain
+from auv_fmi.packaging.build import build_c_fmu, have_c_toolchain
 from master import simulate
 from master.errors import SimulationError, SystemFileError
 from master.results import read_csv

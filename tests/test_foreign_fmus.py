@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from auv_fmi.build import COMMON, FmuSpec, build_all, build_c_fmu, have_c_toolchain
+from auv_fmi.packaging.build import COMMON, FmuSpec, build_all, build_c_fmu, have_c_toolchain
 from master import simulate
 
 DATA = Path(__file__).parent / "data"

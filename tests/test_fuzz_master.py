@@ -19,7 +19,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from auv_fmi.build import build_c_fmu, have_c_toolchain
+from auv_fmi.packaging.build import build_c_fmu, have_c_toolchain
 from master import Runner
 from master.errors import MasterError
 

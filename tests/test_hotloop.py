@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from auv_fmi.build import build_c_fmu, have_c_toolchain
+from auv_fmi.packaging.build import build_c_fmu, have_c_toolchain
 from master import Runner, hotloop
 from master.errors import Interrupted, SimulationError
 from master.recorder import Recorder

@@ -10,9 +10,9 @@ import shutil
 import numpy as np
 import pytest
 
-from auv_fmi.build import ROOT
-from auv_fmi.in_process import InProcessError
-from auv_fmi.in_process import simulate as in_process
+from auv_fmi.packaging.build import ROOT
+from auv_fmi.running.in_process import InProcessError
+from auv_fmi.running.in_process import simulate as in_process
 from master import simulate
 from master.errors import SystemFileError
 from master.results import read_csv

@@ -10,8 +10,8 @@ import sys
 import numpy as np
 import pytest
 
-from auv_fmi.metrics import tracking_metrics
-from auv_fmi.pack import pack
+from auv_fmi.packaging.pack import pack
+from auv_fmi.running.metrics import tracking_metrics
 from master import simulate
 
 if importlib.util.find_spec("ecospy") is None:  # a test dependency: make test installs it

@@ -13,9 +13,9 @@ from pathlib import Path
 
 import pytest
 
-from auv_fmi.build import build_c_fmu, have_c_toolchain
-from auv_fmi.sweep import RunSettings, cluster, execute, ordered, plan
-from auv_fmi.sweep.sampling import parse_variation
+from auv_fmi.packaging.build import build_c_fmu, have_c_toolchain
+from auv_fmi.studies.sweep import RunSettings, cluster, execute, ordered, plan
+from auv_fmi.studies.sweep.sampling import parse_variation
 from master import Runner, simulate
 from master.errors import ConfigurationError
 from master.isolation import FmuCrashError

@@ -17,7 +17,7 @@ from controller_fmu.bandwidth import (
     scaled,
 )
 from controller_fmu.conditioning import Conditioning, steady_gain
-from controller_fmu.design import derive
+from controller_fmu.parameters import derive
 
 
 def test_the_papers_loop_is_the_papers_design():

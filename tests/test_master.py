@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from auv_fmi.build import COMMON, FmuSpec, build_all
+from auv_fmi.packaging.build import COMMON, FmuSpec, build_all
 from master import simulate
 from master.errors import ConfigurationError, SystemFileError
 from master.ordering import gauss_seidel_order

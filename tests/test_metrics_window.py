@@ -10,8 +10,8 @@ import math
 import numpy as np
 import pytest
 
-from auv_fmi.metrics import default_window, parse_window, tracking_metrics
-from auv_fmi.report import summary
+from auv_fmi.running.metrics import default_window, parse_window, tracking_metrics
+from auv_fmi.running.report import summary
 from tests.fmu_tools import auv_fmi
 
 

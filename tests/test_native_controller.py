@@ -1,6 +1,6 @@
 """ARCControllerC and HelixReferenceC back to back with the Python FMUs and cores: the
 same interface, the same outputs on the same inputs, the same closed loop within 1e-9 m,
-the same errors and messages (auv_fmi.back_to_back, docs/native.md)."""
+the same errors and messages (auv_fmi.studies.back_to_back, docs/native.md)."""
 
 from __future__ import annotations
 
@@ -11,8 +11,8 @@ import pytest
 from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
 
-from auv_fmi.back_to_back import CASES, closed_loop, open_loop
-from auv_fmi.c_model import MODELS, files
+from auv_fmi.packaging.c_model import MODELS, files
+from auv_fmi.studies.back_to_back import CASES, closed_loop, open_loop
 from controller_fmu import OUTPUTS, REFERENCE_INPUTS, STATE_INPUTS
 from controller_fmu.core import ESTIMATE_INPUTS
 from reference_fmu.core import OUTPUT_NAMES
@@ -25,7 +25,7 @@ def test_the_interface_files_are_the_ones_written_from_the_python_slaves():
     for model in MODELS.values():
         for path, text in files(model).items():
             assert path.read_text(encoding="utf-8") == text, \
-                f"{path} is stale: run python -m auv_fmi.c_model"
+                f"{path} is stale: run python -m auv_fmi.packaging.c_model"
 
 
 @pytest.mark.parametrize(("python", "native"), PAIRS)
@@ -206,7 +206,7 @@ def test_inputs_are_the_state_then_the_reference_then_the_estimates(fmu_dir):
 def test_a_sweep_of_the_native_system_equals_the_pythonfmu_one_run_by_run(paper_ssd, tmp_path):
     """The same parameter sets (plant and controller values) on both systems: every
     metric within 1e-6 (positions in m, thrusts in N, estimates in their units)."""
-    from auv_fmi.sweep.report import largest_differences, read_runs
+    from auv_fmi.studies.sweep.report import largest_differences, read_runs
     from tests.fmu_tools import auv_fmi
 
     native = paper_ssd.with_name("paper_native.ssd")
@@ -223,7 +223,7 @@ def test_a_sweep_of_the_native_system_equals_the_pythonfmu_one_run_by_run(paper_
 
 
 def test_the_back_to_back_command_refuses_what_it_cannot_run(tmp_path, monkeypatch, capsys):
-    from auv_fmi import back_to_back
+    from auv_fmi.studies import back_to_back
 
     with pytest.raises(SystemExit) as refused:
         back_to_back.main(["nope"])

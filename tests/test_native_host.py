@@ -17,7 +17,13 @@ from pathlib import Path
 import pytest
 from fmpy import extract
 
-from auv_fmi.build import C_FMUS, FMUS, PYTHON_HOST_CONFIG, c_fmu_version, have_c_toolchain
+from auv_fmi.packaging.build import (
+    C_FMUS,
+    FMUS,
+    PYTHON_HOST_CONFIG,
+    c_fmu_version,
+    have_c_toolchain,
+)
 from auv_fmi.runners.native import compile_host, minimal_environment
 from auv_fmi.runners.native import fmu_args as host_args
 from tests.fmu_tools import auv_fmi, once_per_session

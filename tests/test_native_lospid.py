@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 
 import auv_fmi
-from auv_fmi.back_to_back import lockstep
-from auv_fmi.systems import connections
+from auv_fmi.studies.back_to_back import lockstep
+from auv_fmi.studies.systems import connections
 from tests.fmu_tools import interface, model_errors
 
 STEP = 0.01

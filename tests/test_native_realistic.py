@@ -2,7 +2,7 @@
 NavigationFilterC) back to back with the pythonfmu FMUs: the same interface, the same
 outputs on the same inputs (bit for bit where no matrix product is involved, the filter
 to round-off), the same closed loop within 1e-9 m, the same errors and messages
-(auv_fmi.back_to_back.lockstep, docs/native.md)."""
+(auv_fmi.studies.back_to_back.lockstep, docs/native.md)."""
 
 from __future__ import annotations
 
@@ -13,8 +13,8 @@ import pytest
 from fmpy.fmi1 import FMICallException
 
 import auv_fmi
-from auv_fmi.back_to_back import lockstep
-from auv_fmi.systems import connections
+from auv_fmi.studies.back_to_back import lockstep
+from auv_fmi.studies.systems import connections
 from tests.fmu_tools import interface, model_errors
 
 PAIRS = [("NavigationSensors", "NavigationSensorsC"), ("Thrusters", "ThrustersC"),

@@ -1,7 +1,7 @@
 """navigation_fmu.core: switched off it passes the measurements on exactly; in the
 realistic loop its error covariance matches its actual error, it finds the gyro's bias,
 the accelerometers keep its velocity error small, and late measurements do not upset it.
-The loop runs with LOS + PID (auv_fmi.realistic), which is faster to simulate."""
+The loop runs with LOS + PID (auv_fmi.studies.realistic), which is faster to simulate."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from auv_fmi.realistic import REALISTIC_NAVIGATION, RealisticScenario, simulate
+from auv_fmi.studies.realistic import REALISTIC_NAVIGATION, RealisticScenario, simulate
 from fmu_common.validate import ParameterError
 from lospid_fmu.core import LOSPIDParameters
 from navigation_fmu.core import STATE_NAMES, NavigationFilter, NavigationParameters

@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from auv_fmi.build import build_c_fmu, have_c_toolchain
+from auv_fmi.packaging.build import build_c_fmu, have_c_toolchain
 from master import simulate
 from master.errors import SystemFileError
 from master.ssp import read_system
@@ -257,7 +257,7 @@ def test_libcosim_connects_our_fmus_by_groups_as_our_master_does(paper_ssd):
 def test_pack_takes_the_groups_along(paper_ssd, tmp_path):
     import zipfile
 
-    from auv_fmi.pack import pack
+    from auv_fmi.packaging.pack import pack
 
     archive = pack(paper_ssd.with_name("paper_native.ssd"), tmp_path / "native.ssp")
     names = zipfile.ZipFile(archive).namelist()

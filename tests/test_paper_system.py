@@ -11,11 +11,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from auv_fmi.closed_loop import Scenario
-from auv_fmi.closed_loop import simulate as in_process
+from auv_fmi.studies.closed_loop import Scenario
+from auv_fmi.studies.closed_loop import simulate as in_process
 from master import simulate
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_gauss_seidel_equals_the_in_process_loop_at_every_step(paper_ssd):

@@ -1,7 +1,7 @@
-"""The C FMUs' binaries for the other platforms (auv_fmi.build.CROSS_TARGETS), checked where
-they run. Each C FMU, in both FMI editions, carries a win64 (FMI 3.0: x86_64-windows) DLL
-and an aarch64-linux shared library built from its own sources, exporting the FMI
-functions its linux64 binary exports and needing nothing but the platform's own
+"""The C FMUs' binaries for the other platforms (auv_fmi.packaging.build.CROSS_TARGETS),
+checked where they run. Each C FMU, in both FMI editions, carries a win64 (FMI 3.0:
+x86_64-windows) DLL and an aarch64-linux shared library built from its own sources,
+exporting the FMI functions its linux64 binary exports and needing nothing but the platform's own
 libraries. Each is stepped on its platform, under wine64 and qemu-user: every FMI 2.0 C
 FMU alone in the native host (fmi2_host.c) built for that platform, and the paper's and
 the realistic loop's native systems, FMI 2.0 and 3.0, in the plain C loop (loop_host.c)
@@ -25,8 +25,8 @@ from pathlib import Path
 
 import pytest
 
-from auv_fmi import build
-from auv_fmi.build import (
+from auv_fmi.packaging import build
+from auv_fmi.packaging.build import (
     C_FMUS,
     CROSS_TARGETS,
     build_c_fmu,
@@ -115,7 +115,7 @@ def test_without_a_cross_compiler_the_build_says_so_once(tmp_path, monkeypatch, 
     monkeypatch.setattr(shutil, "which",
                         lambda name: None if name == target.compiler else which(name))
     monkeypatch.setattr(build, "_said_missing", set())
-    with caplog.at_level(logging.WARNING, logger="auv_fmi.build"):
+    with caplog.at_level(logging.WARNING, logger="auv_fmi.packaging.build"):
         for identifier in ("HelixReferenceC", "HelixReferenceC3"):
             names = zipfile.ZipFile(build_c_fmu(identifier, C_FMUS[identifier],
                                                 tmp_path)).namelist()

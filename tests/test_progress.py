@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import io
 
-from auv_fmi.progress import ProgressBar
+from auv_fmi.running.progress import ProgressBar
 
 
 class Terminal(io.StringIO):

@@ -1,11 +1,11 @@
-"""auv_fmi.realism: each case of docs/realism.md's table is the loop it names, and the
+"""auv_fmi.studies.realism: each case of docs/realism.md's table is the loop it names, and the
 controller is told that loop; the tables are complete and read as documented."""
 
 from __future__ import annotations
 
 import math
 
-from auv_fmi.realism import (
+from auv_fmi.studies.realism import (
     Case,
     cases,
     estimate_drift,
@@ -14,7 +14,7 @@ from auv_fmi.realism import (
     scenario,
     table,
 )
-from auv_fmi.realistic import REALISTIC_ARC, RealisticScenario, simulate
+from auv_fmi.studies.realistic import REALISTIC_ARC, RealisticScenario, simulate
 from lospid_fmu.core import LOSPIDParameters
 from sensors_fmu.core import SensorParameters
 

@@ -1,5 +1,5 @@
 """systems/realistic.ssd through the co-simulation: the system files are what
-auv_fmi.systems writes; the co-simulation equals the in-process loop of the cores bit for
+auv_fmi.studies.systems writes; the co-simulation equals the in-process loop of the cores bit for
 bit; with every realistic component switched off it is the paper's system bit for bit;
 it keeps the figures docs/realism.md reports (over 300 s on the C twins of its FMUs,
 which tests/test_native_realistic.py holds to the pythonfmu ones); ARCController runs
@@ -16,9 +16,9 @@ import numpy as np
 import pytest
 from numpy.lib.recfunctions import structured_to_unstructured
 
-from auv_fmi import systems
-from auv_fmi.metrics import tracking_metrics
-from auv_fmi.realistic import RealisticScenario, simulate
+from auv_fmi.running.metrics import tracking_metrics
+from auv_fmi.studies import systems
+from auv_fmi.studies.realistic import RealisticScenario, simulate
 from lospid_fmu.core import LOSPIDParameters
 from master import simulate as cosimulate
 from master.recorder import Recorder
@@ -53,7 +53,8 @@ NO_FILTER_ARC = {"controller.position_noise": 0.05, "controller.depth_noise": 0.
 
 def test_the_system_files_are_what_auv_fmi_systems_writes():
     for path, text in systems.files().items():
-        assert path.read_text(encoding="utf-8") == text, f"{path}: python -m auv_fmi.systems"
+        assert path.read_text(encoding="utf-8") == text, \
+            f"{path}: python -m auv_fmi.studies.systems"
 
 
 @pytest.mark.parametrize("name", ["realistic.ssd", "realistic_lospid.ssd"])
@@ -78,7 +79,7 @@ def test_switched_off_the_realistic_loop_is_the_papers_bit_for_bit(paper_ssd):
 
 def _with_c_twins(ssd: Path, name: str, keep: str | None = None) -> Path:
     """A copy of ``ssd`` beside it named ``name``, every FMU but ``keep`` replaced by its
-    C twin (auv_fmi.systems.NATIVE)."""
+    C twin (auv_fmi.studies.systems.NATIVE)."""
     text = ssd.read_text()
     for python, native in systems.NATIVE.items():
         if python != keep:

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from auv_fmi.build import build_c_fmu, have_c_toolchain
+from auv_fmi.packaging.build import build_c_fmu, have_c_toolchain
 from tests.fmu_tools import AUV_FMI, auv_fmi, system
 
 DATA = Path(__file__).parent / "data"

@@ -7,7 +7,7 @@ import re
 import numpy as np
 import pytest
 
-from auv_fmi.sweep.sampling import parameter_sets, parse_variation
+from auv_fmi.studies.sweep.sampling import parameter_sets, parse_variation
 
 NOMINALS = {"plant.m_u": 215.0, "plant.delta_u": 10.0, "plant.W": -5.0, "plant.delta_r": 0.0,
             "controller.adaptation": True}

@@ -8,7 +8,7 @@ import zipfile
 
 import pytest
 
-from auv_fmi.build import COMMON, FMUS, FmuSpec, build_all
+from auv_fmi.packaging.build import COMMON, FMUS, FmuSpec, build_all
 from tests.fmu_tools import Instance
 
 FAULTY_SLAVE = '''

@@ -13,9 +13,9 @@ from pathlib import Path
 
 import pytest
 
-from auv_fmi.sweep import RunSettings, cluster, execute, ordered, plan
-from auv_fmi.sweep.report import read_runs
-from auv_fmi.sweep.sampling import parse_variation
+from auv_fmi.studies.sweep import RunSettings, cluster, execute, ordered, plan
+from auv_fmi.studies.sweep.report import read_runs
+from auv_fmi.studies.sweep.sampling import parse_variation
 from master import simulate
 from tests.fmu_tools import AUV_FMI, auv_fmi, final_values, system
 

@@ -8,7 +8,7 @@ import re
 import numpy as np
 import pytest
 
-from auv_fmi.sweep.report import (
+from auv_fmi.studies.sweep.report import (
     binned_table,
     parse_split,
     plot_sweep,

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from auv_fmi.build import build_c_fmu, have_c_toolchain
+from auv_fmi.packaging.build import build_c_fmu, have_c_toolchain
 from master import simulate
 from master.errors import SystemFileError
 from tests.fmu_tools import HEAD, TAIL, component

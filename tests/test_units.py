@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 from fmpy import read_model_description
 
-from auv_fmi.units import base_units, unit_name
+from auv_fmi.packaging.units import base_units, unit_name
 
 FMUS = ("AUVPlant", "HelixReference", "ARCController")
 

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from auv_fmi.build import C_FMUS, FMUS, c_fmu_version, have_c_toolchain
+from auv_fmi.packaging.build import C_FMUS, FMUS, c_fmu_version, have_c_toolchain
 
 NAMES = [spec.identifier for spec in FMUS] + (list(C_FMUS) if have_c_toolchain() else [])
 VERSIONS = {spec.identifier: "2.0" for spec in FMUS} | {

@@ -11,10 +11,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from auv_fmi.ablation import vehicle_scenario
-from auv_fmi.closed_loop import simulate
-from auv_fmi.metrics import tracking_metrics
-from auv_fmi.vehicles import (
+from auv_fmi.running.metrics import tracking_metrics
+from auv_fmi.studies.ablation import vehicle_scenario
+from auv_fmi.studies.closed_loop import simulate
+from auv_fmi.studies.vehicles import (
     DO_JIANG,
     MODEL,
     VEHICLES,
@@ -31,8 +31,8 @@ from controller_fmu.crab import (
     steady_sway,
     sway_force,
 )
-from controller_fmu.design import DERIVED, PER_MASS, derive, pending
-from controller_fmu.parameters import description
+from controller_fmu.design import DERIVED, PER_MASS, pending
+from controller_fmu.parameters import derive, description
 from fmu_common.validate import ParameterError
 from tests.fmu_tools import auv_fmi
 

@@ -1,5 +1,5 @@
 """Build the project's FMUs with pythonfmu, then post-process them: units in
-modelDescription.xml (auv_fmi.units), the status bridge in front of pythonfmu's binary,
+modelDescription.xml (auv_fmi.packaging.units), the status bridge in front of pythonfmu's binary,
 and resources/python_host.cfg, the Python this build ran in, which the bridge starts in a
 native host (fmu_common/python_host.c).
 
@@ -33,13 +33,13 @@ from pathlib import Path
 import fmpy
 from fmpy import read_model_description
 
-from auv_fmi import osp_groups
-from auv_fmi.fmi3_edition import write_edition
-from auv_fmi.units import add_units
+from auv_fmi.packaging import osp_groups
+from auv_fmi.packaging.fmi3_edition import write_edition
+from auv_fmi.packaging.units import add_units
 
 log = logging.getLogger(__name__)
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 COMMON = ROOT / "fmu_common"
 BRIDGE_SOURCES = (COMMON / "status_bridge.c", COMMON / "python_host.c")
 BRIDGE_INNER = "pythonfmu-export.so"  # must match INNER_NAME in status_bridge.c
@@ -97,7 +97,7 @@ C_FMUS = {"AUVPlantC": ROOT / "plant_fmu" / "c",
           "ThrustersC": ROOT / "thruster_fmu" / "c",
           "OceanCurrentC": ROOT / "current_fmu" / "c",
           "NavigationFilterC": ROOT / "navigation_fmu" / "c"}
-#: the FMI 3.0 edition of each (auv_fmi.fmi3_edition): identifier -> the FMI 2.0 one,
+#: the FMI 3.0 edition of each (auv_fmi.packaging.fmi3_edition): identifier -> the FMI 2.0 one,
 #: whose folder C_FMUS gives for both
 FMI3_EDITIONS = {f"{name}3": name for name in C_FMUS}
 C_FMUS |= {edition: C_FMUS[name] for edition, name in FMI3_EDITIONS.items()}
@@ -258,7 +258,7 @@ def python_host_config(requires: list[str]) -> str:
 
 def postprocess(fmu: Path, identifier: str, bridge: Path | None,
                 host_config: str | None = None) -> None:
-    """Rewrite pythonfmu's ``fmu`` once: units in modelDescription.xml (auv_fmi.units);
+    """Rewrite pythonfmu's ``fmu`` once: units in modelDescription.xml (auv_fmi.packaging.units);
     if ``bridge`` is given, the status bridge in front of pythonfmu's linux64 binary
     (which moves to ``binaries/linux64/pythonfmu-export.so``) and ``host_config`` as
     resources/python_host.cfg."""
@@ -478,7 +478,7 @@ def build_all(out: Path, specs: tuple[FmuSpec, ...] = FMUS, status_bridge: bool 
     compiled (unless ``status_bridge`` is False), and the C FMUs (default: all of
     C_FMUS when ``specs`` is the project's own list) where a C toolchain is present;
     return their paths. Each FMU gets its ``<modelName>_OspModelDescription.xml``
-    beside it (auv_fmi.osp_groups). A full build (the defaults) records the digest of
+    beside it (auv_fmi.packaging.osp_groups). A full build (the defaults) records the digest of
     its inputs in ``out/.build-digest`` (:func:`is_current`)."""
     built = []
     full = specs is FMUS and c_fmus is None

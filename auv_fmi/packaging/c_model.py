@@ -4,7 +4,7 @@ C FMU has the same variables (names, value references, causality, variability, i
 start values, descriptions, units) as the Python one by construction.
 
 The written files are committed (controller_fmu/c, reference_fmu/c), so that the C
-sources read on their own; ``python -m auv_fmi.c_model`` rewrites them and
+sources read on their own; ``python -m auv_fmi.packaging.c_model`` rewrites them and
 tests/test_native_controller.py keeps them equal to what this module writes.
 """
 
@@ -20,9 +20,9 @@ from pathlib import Path
 from lxml import etree
 from pythonfmu import Boolean, Integer
 
-from auv_fmi.units import add_units
+from auv_fmi.packaging.units import add_units
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 
 @dataclass(frozen=True)
@@ -90,14 +90,15 @@ MODELS = {
 def model_description(model: CModel) -> bytes:
     """modelDescription.xml of the C FMU: pythonfmu's description of the slave with the
     C FMU's identifier, a GUID that is a hash of its variables, its source files, no
-    Python needed, and the units (auv_fmi.units)."""
+    Python needed, and the units (auv_fmi.packaging.units)."""
     slave = model.instance()
     root = slave.to_xml()
     variables = ElementTree.tostring(root.find("ModelVariables"))
     guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, model.identifier + variables.decode())) + "}"
     root.set("modelName", model.identifier)
     root.set("guid", guid)
-    root.set("generationTool", "C against the FMI 2.0 headers (interface: auv_fmi.c_model)")
+    root.set("generationTool",
+             "C against the FMI 2.0 headers (interface: auv_fmi.packaging.c_model)")
     root.set("description", model.description)
     del root.attrib["generationDateAndTime"]
     cosim = root.find("CoSimulation")
@@ -141,9 +142,9 @@ def variables_header(model: CModel, guid: str) -> str:
     first_output = causalities.index("output")
     starts = [getattr(slave, v.name) for v in variables]
     lines = [
-        f"/* Variables of {model.identifier}, value reference = index: written by "
-        "auv_fmi.c_model from",
-        f" * {model.slave} (python -m auv_fmi.c_model); do not edit. */",
+        f"/* Variables of {model.identifier}, value reference = index: written by",
+        f" * auv_fmi.packaging.c_model from {model.slave}",
+        " * (python -m auv_fmi.packaging.c_model); do not edit. */",
         f"#ifndef {model.identifier.upper()}_VARIABLES_H",
         f"#define {model.identifier.upper()}_VARIABLES_H",
         "",

@@ -6,7 +6,7 @@ units and descriptions, each value reference the FMI 2.0 one plus one (0 is time
 3.0's independent variable), Real as Float64, Integer as Int32, Boolean as Boolean.
 
 ``auv-fmi build`` writes each edition into a temporary folder and builds it like any C
-FMU (auv_fmi.build.FMI3_EDITIONS); nothing of it is committed.
+FMU (auv_fmi.packaging.build.FMI3_EDITIONS); nothing of it is committed.
 """
 
 from __future__ import annotations
@@ -53,7 +53,7 @@ def model_description(fmi2: bytes, identifier: str) -> bytes:
     for name in ("author", "version", "copyright", "license", "variableNamingConvention"):
         if root2.get(name) is not None:
             root.set(name, root2.get(name))
-    root.set("generationTool", f"auv_fmi.fmi3_edition from {name2}'s FMI 2.0 description")
+    root.set("generationTool", f"auv_fmi.packaging.fmi3_edition from {name2}'s FMI 2.0 description")
     cosim = etree.SubElement(root, "CoSimulation", modelIdentifier=identifier)
     for old, new in COSIMULATION_FLAGS.items():
         if root2.find("CoSimulation").get(old) is not None:
@@ -118,7 +118,7 @@ def build_description(identifier: str, source: str) -> bytes:
 def edition_source(identifier: str, name2: str, main: str, instantiation_token: str) -> str:
     """The edition's C file: the FMI 2.0 FMU's ``main`` C file with FMI3_EDITION defined."""
     return (f"/* {identifier}: {name2} ({main}) as an FMI 3.0 co-simulation FMU, written by\n"
-            " * auv_fmi.fmi3_edition; do not edit. The same model code, with FMI 3.0's\n"
+            " * auv_fmi.packaging.fmi3_edition; do not edit. The same model code, with FMI 3.0's\n"
             " * functions (fmi3_cosim.h) in place of FMI 2.0's; value references those of\n"
             f" * {name2} plus one (0 is time). */\n"
             "#define FMI3_EDITION\n"

@@ -13,9 +13,9 @@ from pathlib import Path
 
 from lxml import etree
 
-from auv_fmi import osp_groups
+from auv_fmi.packaging import osp_groups
 from master.osp import model_name
-from master.ssp import NS, parse_xml
+from master.ssp_xml import NS, parse_xml
 
 
 def pack(ssd: Path, archive: Path | str) -> Path:

@@ -1,6 +1,6 @@
 /*
  * The platform of the native hosts (fmi2_host.c, loop_host.c), chosen when they are
- * compiled: the folders of the FMUs' binaries they load from (auv_fmi.build.CROSS_TARGETS
+ * compiled: the folders of the FMUs' binaries they load from (auv_fmi.packaging.build.CROSS_TARGETS
  * and LINUX64 name the same ones) and loading a library, on Windows x86_64 (mingw-w64,
  * run under wine64 or on Windows), Linux aarch64 and Linux x86_64.
  */

@@ -19,7 +19,7 @@ from pathlib import Path
 
 from fmpy import extract, read_model_description
 
-from auv_fmi.build import CROSS_TARGETS, LINUX64, CrossTarget
+from auv_fmi.packaging.build import CROSS_TARGETS, LINUX64, CrossTarget
 
 SOURCE = Path(__file__).with_name("fmi2_host.c")
 
@@ -34,7 +34,7 @@ class NativeHostError(RuntimeError):
 @dataclass(frozen=True)
 class HostPlatform:
     """A platform the native hosts are built for: its build target (compiler, Debian
-    package, the FMUs' binaries folders: auv_fmi.build's), the libraries to link, what
+    package, the FMUs' binaries folders: auv_fmi.packaging.build's), the libraries to link, what
     starts what it builds here."""
 
     target: CrossTarget

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from auv_fmi.metrics import tracking_metrics
+from auv_fmi.running.metrics import tracking_metrics
 
 TRUTH = ("W", "sigma_u", "sigma_v", "sigma_r", "sigma_w")  # plant parameters estimated
 MASSES = ("m_u", "m_v", "m_r", "m_w")

@@ -6,14 +6,14 @@ import math
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 
-from auv_fmi.closed_loop import Scenario, simulate
-from auv_fmi.metrics import tracking_metrics
-from auv_fmi.vehicles import VEHICLES, controller_for, scaled_disturbance
+from auv_fmi.running.metrics import tracking_metrics
+from auv_fmi.studies.closed_loop import Scenario, simulate
+from auv_fmi.studies.vehicles import VEHICLES, controller_for, scaled_disturbance
 from controller_fmu import ARCParameters
 
 
 def vehicle_scenario(name: str, **controller) -> Scenario:
-    """The paper scenario with vehicle ``name`` of auv_fmi.vehicles.VEHICLES, its thrust
+    """The paper scenario with vehicle ``name`` of auv_fmi.studies.vehicles.VEHICLES, its thrust
     limits, the paper's disturbance scaled to its mass, and on the controller only the
     vehicle's values and limits (plus ``controller`` overrides)."""
     vehicle, limits = VEHICLES[name]

@@ -8,7 +8,7 @@ readable model.
 * :func:`open_loop`: the Python core and the C FMU fed the same recorded inputs, step by
   step; every output compared.
 
-``python -m auv_fmi.back_to_back`` prints the table of docs/native.md.
+``python -m auv_fmi.studies.back_to_back`` prints the table of docs/native.md.
 """
 
 from __future__ import annotations
@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 SYSTEM = "paper_cplant.ssd"  # C plant, Python reference, ARCController
 THRUSTS = ("tau_u", "tau_r", "tau_w")
 POSITIONS = ("x", "y", "z")
@@ -34,7 +34,7 @@ class Case:
 
     title: str
     parameters: dict[str, object] = field(default_factory=dict)
-    vehicle: str | None = None  # a vehicle of auv_fmi.vehicles, put into the system
+    vehicle: str | None = None  # a vehicle of auv_fmi.studies.vehicles, put into the system
 
 
 CASES = {
@@ -54,7 +54,7 @@ def case_parameters(case: Case) -> dict[str, object]:
     """Every parameter value of ``case``."""
     values: dict[str, object] = {}
     if case.vehicle is not None:
-        from auv_fmi.vehicles import parameter_set
+        from auv_fmi.studies.vehicles import parameter_set
 
         values |= parameter_set(case.vehicle)
     return values | case.parameters
@@ -87,7 +87,7 @@ class Comparison:
 def closed_loop(systems: Path, name: str, stop_time: float = 300.0) -> Comparison:
     """Run case ``name`` of :data:`CASES` with both controllers (``systems``: a folder
     with paper_cplant.ssd next to ../fmus)."""
-    from auv_fmi.metrics import tracking_metrics
+    from auv_fmi.running.metrics import tracking_metrics
     from master import simulate
 
     case = CASES[name]
@@ -120,7 +120,7 @@ def open_loop(fmu: Path, parameters: dict[str, object] | None = None,
     by name). The largest difference of each output over the run."""
     from dataclasses import replace
 
-    from auv_fmi.closed_loop import Scenario, simulate
+    from auv_fmi.studies.closed_loop import Scenario, simulate
     from controller_fmu import OUTPUTS, REFERENCE_INPUTS, STATE_INPUTS
     from controller_fmu.core import ARCController
     from controller_fmu.parameters import ARCParameters

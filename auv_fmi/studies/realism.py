@@ -4,7 +4,7 @@ scaled, rates and latencies kept), the thrusters' lag (0.05 / 0.2 / 1.0 s) and t
 controller's period (0.01 / 0.1 s), with the navigation filter and with the measurements
 straight into the controller; and how the estimates move within their bounds.
 
-Each case runs auv_fmi.realistic, the loop of the cores, which equals the co-simulation
+Each case runs auv_fmi.studies.realistic, the loop of the cores, which equals the co-simulation
 of systems/realistic.ssd bit for bit (tests/test_realistic.py), in a pool of worker
 processes. The controller is told the loop it runs in as systems/realistic.ssd tells it:
 the thrusters' lag, and as the noise of its inputs the filter's standard deviations
@@ -20,11 +20,15 @@ from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
-from auv_fmi.metrics import tracking_metrics
-from auv_fmi.realistic import REALISTIC_ARC, REALISTIC_NAVIGATION, RealisticScenario, simulate
+from auv_fmi.running.metrics import tracking_metrics
+from auv_fmi.studies.realistic import (
+    REALISTIC_ARC,
+    REALISTIC_NAVIGATION,
+    RealisticScenario,
+    simulate,
+)
 from controller_fmu import ARCParameters
-from controller_fmu.design import derive
-from controller_fmu.parameters import THETA_NAMES
+from controller_fmu.parameters import THETA_NAMES, derive
 from lospid_fmu.core import LOSPIDParameters
 from navigation_fmu.core import NavigationParameters
 from sensors_fmu.core import SensorParameters

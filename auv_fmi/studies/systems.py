@@ -2,8 +2,8 @@
 (ARC), ``systems/realistic_lospid.ssd`` (LOS + PID as ``controller``) and
 ``systems/realistic_native.ssd`` and ``systems/realistic_lospid_native.ssd`` (the C twins
 of every FMU of the first two: no Python in the loop, for Monte Carlo studies), the same
-loop. ``python -m auv_fmi.systems`` rewrites
-them; tests/test_realistic.py keeps them equal to what this module writes.
+loop. ``python -m auv_fmi.studies.systems`` rewrites them; tests/test_realistic.py keeps
+them equal to what this module writes.
 
 The loop (docs/realism.md): the plant's true state goes to the sensors, their reports to
 the navigation filter, its estimate (under the plant's names) to the controller, the
@@ -18,9 +18,9 @@ from __future__ import annotations
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-from auv_fmi.realistic import REALISTIC_ARC, REALISTIC_NAVIGATION
+from auv_fmi.studies.realistic import REALISTIC_ARC, REALISTIC_NAVIGATION
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 STATE = ("x", "y", "z", "psi", "u", "v", "r", "w")
 REFERENCE = ("x_d", "y_d", "z_d", "dx_d", "dy_d", "dz_d", "ddx_d", "ddy_d", "ddz_d",
              "dddx_d", "dddy_d", "dddz_d")
@@ -81,7 +81,8 @@ def system_file(name: str, controller: str, bindings: dict[str, float | bool], c
     if native:
         fmus = {component: NATIVE[fmu] for component, fmu in fmus.items()}
     lines = ['<?xml version="1.0" encoding="UTF-8"?>', f"<!-- {comment}",
-             "     Written by auv_fmi.systems (python -m auv_fmi.systems); do not edit. -->",
+             "     Written by auv_fmi.studies.systems (python -m auv_fmi.studies.systems); "
+             "do not edit. -->",
              f'<ssd:SystemStructureDescription version="1.0" name="{name}"',
              '    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"',
              '    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"',

@@ -112,7 +112,8 @@ def write_parameter_set(name: str, path, comment: str) -> None:
                      "</ssv:Parameter>" for k, v in parameter_set(name).items())
     Path(path).write_text(
         '<?xml version="1.0" encoding="UTF-8"?>\n'
-        f"<!-- {comment}\n     Written by auv_fmi.vehicles.write_parameter_set({name!r}). -->\n"
+        f"<!-- {comment}\n     Written by "
+        f"auv_fmi.studies.vehicles.write_parameter_set({name!r}). -->\n"
         f'<ssv:ParameterSet version="1.0" name="{name}"\n'
         '    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues">\n'
         f"  <ssv:Parameters>\n{rows}\n  </ssv:Parameters>\n</ssv:ParameterSet>\n")

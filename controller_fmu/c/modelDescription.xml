@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="ARCControllerC" guid="{b4fe33d3-f776-54cc-9f33-b46f25c43293}" generationTool="C against the FMI 2.0 headers (interface: auv_fmi.c_model)" variableNamingConvention="structured" description="ARC + backstepping trajectory tracking for an underactuated 4-DOF AUV, in C (same controller, ports and parameters as ARCController)" author="auv-fmi">
+<fmiModelDescription fmiVersion="2.0" modelName="ARCControllerC" guid="{b4fe33d3-f776-54cc-9f33-b46f25c43293}" generationTool="C against the FMI 2.0 headers (interface: auv_fmi.packaging.c_model)" variableNamingConvention="structured" description="ARC + backstepping trajectory tracking for an underactuated 4-DOF AUV, in C (same controller, ports and parameters as ARCController)" author="auv-fmi">
   <CoSimulation canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="ARCControllerC" canNotUseMemoryManagementFunctions="true">
     <SourceFiles>
       <File name="arccontroller.c"/>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="OceanCurrentC" guid="{abed7d1f-f2bc-5eb0-85a6-cb407409dc01}" generationTool="C against the FMI 2.0 headers (interface: auv_fmi.c_model)" variableNamingConvention="structured" description="Ocean current as bounded first-order Gauss-Markov processes (Fossen), in C (same as OceanCurrent, the same random numbers)" author="auv-fmi">
+<fmiModelDescription fmiVersion="2.0" modelName="OceanCurrentC" guid="{abed7d1f-f2bc-5eb0-85a6-cb407409dc01}" generationTool="C against the FMI 2.0 headers (interface: auv_fmi.packaging.c_model)" variableNamingConvention="structured" description="Ocean current as bounded first-order Gauss-Markov processes (Fossen), in C (same as OceanCurrent, the same random numbers)" author="auv-fmi">
   <CoSimulation canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="OceanCurrentC" canNotUseMemoryManagementFunctions="true">
     <SourceFiles>
       <File name="oceancurrent.c"/>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="LOSPIDControllerC" guid="{6c769625-16ba-5df8-900d-4e4acc875fe8}" generationTool="C against the FMI 2.0 headers (interface: auv_fmi.c_model)" variableNamingConvention="structured" description="Line-of-sight guidance with PID autopilots, in C (same as LOSPIDController): the baseline for ARCController" author="auv-fmi">
+<fmiModelDescription fmiVersion="2.0" modelName="LOSPIDControllerC" guid="{6c769625-16ba-5df8-900d-4e4acc875fe8}" generationTool="C against the FMI 2.0 headers (interface: auv_fmi.packaging.c_model)" variableNamingConvention="structured" description="Line-of-sight guidance with PID autopilots, in C (same as LOSPIDController): the baseline for ARCController" author="auv-fmi">
   <CoSimulation canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="LOSPIDControllerC" canNotUseMemoryManagementFunctions="true">
     <SourceFiles>
       <File name="lospidcontroller.c"/>

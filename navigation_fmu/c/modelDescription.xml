@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="NavigationFilterC" guid="{b295cb89-3636-54b2-8710-39b4a5a811d7}" generationTool="C against the FMI 2.0 headers (interface: auv_fmi.c_model)" variableNamingConvention="structured" description="Navigation filter: EKF fusing position fix, depth, heading, gyro, DVL and accelerometers with the vehicle model, in C (same as NavigationFilter)" author="auv-fmi">
+<fmiModelDescription fmiVersion="2.0" modelName="NavigationFilterC" guid="{b295cb89-3636-54b2-8710-39b4a5a811d7}" generationTool="C against the FMI 2.0 headers (interface: auv_fmi.packaging.c_model)" variableNamingConvention="structured" description="Navigation filter: EKF fusing position fix, depth, heading, gyro, DVL and accelerometers with the vehicle model, in C (same as NavigationFilter)" author="auv-fmi">
   <CoSimulation canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="NavigationFilterC" canNotUseMemoryManagementFunctions="true">
     <SourceFiles>
       <File name="navigationfilter.c"/>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="HelixReferenceC" guid="{2a98e63d-fb5d-5f24-b58c-5e306ac31268}" generationTool="C against the FMI 2.0 headers (interface: auv_fmi.c_model)" variableNamingConvention="structured" description="Helical reference trajectory and its first three derivatives, in C (same as HelixReference)" author="auv-fmi">
+<fmiModelDescription fmiVersion="2.0" modelName="HelixReferenceC" guid="{2a98e63d-fb5d-5f24-b58c-5e306ac31268}" generationTool="C against the FMI 2.0 headers (interface: auv_fmi.packaging.c_model)" variableNamingConvention="structured" description="Helical reference trajectory and its first three derivatives, in C (same as HelixReference)" author="auv-fmi">
   <CoSimulation canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="HelixReferenceC" canNotUseMemoryManagementFunctions="true">
     <SourceFiles>
       <File name="helixreference.c"/>

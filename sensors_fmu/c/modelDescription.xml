@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="NavigationSensorsC" guid="{a0eadaae-96ea-5376-bdeb-d3dc9516e9cc}" generationTool="C against the FMI 2.0 headers (interface: auv_fmi.c_model)" variableNamingConvention="structured" description="Navigation sensors of an AUV: noise, bias, sample and hold, latency, position-fix dropouts, in C (same as NavigationSensors, the same random numbers)" author="auv-fmi">
+<fmiModelDescription fmiVersion="2.0" modelName="NavigationSensorsC" guid="{a0eadaae-96ea-5376-bdeb-d3dc9516e9cc}" generationTool="C against the FMI 2.0 headers (interface: auv_fmi.packaging.c_model)" variableNamingConvention="structured" description="Navigation sensors of an AUV: noise, bias, sample and hold, latency, position-fix dropouts, in C (same as NavigationSensors, the same random numbers)" author="auv-fmi">
   <CoSimulation canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="NavigationSensorsC" canNotUseMemoryManagementFunctions="true">
     <SourceFiles>
       <File name="navigationsensors.c"/>

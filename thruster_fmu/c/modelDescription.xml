@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="ThrustersC" guid="{46631ade-4da6-56a8-92e1-c79593655459}" generationTool="C against the FMI 2.0 headers (interface: auv_fmi.c_model)" variableNamingConvention="structured" description="Thruster dynamics: first-order lag, amplitude and rate limits, dead zone, in C (same as Thrusters)" author="auv-fmi">
+<fmiModelDescription fmiVersion="2.0" modelName="ThrustersC" guid="{46631ade-4da6-56a8-92e1-c79593655459}" generationTool="C against the FMI 2.0 headers (interface: auv_fmi.packaging.c_model)" variableNamingConvention="structured" description="Thruster dynamics: first-order lag, amplitude and rate limits, dead zone, in C (same as Thrusters)" author="auv-fmi">
   <CoSimulation canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="ThrustersC" canNotUseMemoryManagementFunctions="true">
     <SourceFiles>
       <File name="thrusters.c"/>

@@ -1,6 +1,6 @@
 """Monte Carlo sweeps: many co-simulations of one or more systems on dask.distributed.
 
-The client checks every system and draws the parameter sets (:mod:`auv_fmi.sweep.sampling`),
+The client checks every system and draws the parameter sets (:mod:`auv_fmi.studies.sweep.sampling`),
 packs each system with its FMUs into one ``.ssp`` archive and sends it to the workers
 once, so that a remote cluster needs no shared file system, only this package installed.
 Each worker keeps one :class:`master.Runner` per system (and thread): the FMUs are
@@ -26,10 +26,10 @@ from pathlib import Path
 
 from distributed import Client, LocalCluster, WorkerPlugin, as_completed, get_worker
 
-from auv_fmi.metrics import check_window
-from auv_fmi.pack import pack
-from auv_fmi.report import run_metrics
-from auv_fmi.sweep.sampling import Variation, parameter_sets
+from auv_fmi.packaging.pack import pack
+from auv_fmi.running.metrics import check_window
+from auv_fmi.running.report import run_metrics
+from auv_fmi.studies.sweep.sampling import Variation, parameter_sets
 from master import Results, Runner
 from master.errors import MasterError
 from master.isolation import FmuCrashError

@@ -1,5 +1,6 @@
-/* Variables of ARCControllerC, value reference = index: written by auv_fmi.c_model from
- * controller_fmu.slave_arccontroller:ARCController (python -m auv_fmi.c_model); do not edit. */
+/* Variables of ARCControllerC, value reference = index: written by
+ * auv_fmi.packaging.c_model from controller_fmu.slave_arccontroller:ARCController
+ * (python -m auv_fmi.packaging.c_model); do not edit. */
 #ifndef ARCCONTROLLERC_VARIABLES_H
 #define ARCCONTROLLERC_VARIABLES_H
 

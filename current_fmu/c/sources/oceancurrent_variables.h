@@ -1,5 +1,6 @@
-/* Variables of OceanCurrentC, value reference = index: written by auv_fmi.c_model from
- * current_fmu.slave_oceancurrent:OceanCurrent (python -m auv_fmi.c_model); do not edit. */
+/* Variables of OceanCurrentC, value reference = index: written by
+ * auv_fmi.packaging.c_model from current_fmu.slave_oceancurrent:OceanCurrent
+ * (python -m auv_fmi.packaging.c_model); do not edit. */
 #ifndef OCEANCURRENTC_VARIABLES_H
 #define OCEANCURRENTC_VARIABLES_H
 

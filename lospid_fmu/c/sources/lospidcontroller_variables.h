@@ -1,5 +1,6 @@
-/* Variables of LOSPIDControllerC, value reference = index: written by auv_fmi.c_model from
- * lospid_fmu.slave_lospidcontroller:LOSPIDController (python -m auv_fmi.c_model); do not edit. */
+/* Variables of LOSPIDControllerC, value reference = index: written by
+ * auv_fmi.packaging.c_model from lospid_fmu.slave_lospidcontroller:LOSPIDController
+ * (python -m auv_fmi.packaging.c_model); do not edit. */
 #ifndef LOSPIDCONTROLLERC_VARIABLES_H
 #define LOSPIDCONTROLLERC_VARIABLES_H
 

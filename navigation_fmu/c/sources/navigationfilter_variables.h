@@ -1,5 +1,6 @@
-/* Variables of NavigationFilterC, value reference = index: written by auv_fmi.c_model from
- * navigation_fmu.slave_navigationfilter:NavigationFilter (python -m auv_fmi.c_model); do not edit. */
+/* Variables of NavigationFilterC, value reference = index: written by
+ * auv_fmi.packaging.c_model from navigation_fmu.slave_navigationfilter:NavigationFilter
+ * (python -m auv_fmi.packaging.c_model); do not edit. */
 #ifndef NAVIGATIONFILTERC_VARIABLES_H
 #define NAVIGATIONFILTERC_VARIABLES_H
 

@@ -31,7 +31,7 @@ static int model_step(Data *d, double t, double h, char *why, size_t size)
     return 0;
 }
 
-#ifdef FMI3_EDITION /* its FMI 3.0 edition (auv_fmi.fmi3_edition) */
+#ifdef FMI3_EDITION /* its FMI 3.0 edition (auv_fmi.packaging.fmi3_edition) */
 #include "fmi3_cosim.h"
 #else
 #include "fmi2_cosim.h"

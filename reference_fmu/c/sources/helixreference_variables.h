@@ -1,5 +1,6 @@
-/* Variables of HelixReferenceC, value reference = index: written by auv_fmi.c_model from
- * reference_fmu.slave_helixreference:HelixReference (python -m auv_fmi.c_model); do not edit. */
+/* Variables of HelixReferenceC, value reference = index: written by
+ * auv_fmi.packaging.c_model from reference_fmu.slave_helixreference:HelixReference
+ * (python -m auv_fmi.packaging.c_model); do not edit. */
 #ifndef HELIXREFERENCEC_VARIABLES_H
 #define HELIXREFERENCEC_VARIABLES_H
 

@@ -1,5 +1,6 @@
-/* Variables of NavigationSensorsC, value reference = index: written by auv_fmi.c_model from
- * sensors_fmu.slave_navigationsensors:NavigationSensors (python -m auv_fmi.c_model); do not edit. */
+/* Variables of NavigationSensorsC, value reference = index: written by
+ * auv_fmi.packaging.c_model from sensors_fmu.slave_navigationsensors:NavigationSensors
+ * (python -m auv_fmi.packaging.c_model); do not edit. */
 #ifndef NAVIGATIONSENSORSC_VARIABLES_H
 #define NAVIGATIONSENSORSC_VARIABLES_H
 

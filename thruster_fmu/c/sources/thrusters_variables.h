@@ -1,5 +1,6 @@
-/* Variables of ThrustersC, value reference = index: written by auv_fmi.c_model from
- * thruster_fmu.slave_thrusters:Thrusters (python -m auv_fmi.c_model); do not edit. */
+/* Variables of ThrustersC, value reference = index: written by
+ * auv_fmi.packaging.c_model from thruster_fmu.slave_thrusters:Thrusters
+ * (python -m auv_fmi.packaging.c_model); do not edit. */
 #ifndef THRUSTERSC_VARIABLES_H
 #define THRUSTERSC_VARIABLES_H
 
