@@ -1,7 +1,8 @@
 """Benchmark of the paper's system (make bench): our master (Gauss-Seidel, Jacobi),
-libcosim on the same FMUs, and the in-process loop of the pure cores; the same for the
-native system (systems/paper_native.ssd: the C plant, controller and reference) and the
-whole `auv-fmi run` of both; both systems with crash isolation (master.isolation); the
+libcosim on the same FMUs, and the in-process loops of the pure cores (the paper's and the
+realistic one, auv_fmi.running.cores); the same for the native system
+(systems/paper_native.ssd: the C plant, controller and reference) and the whole
+`auv-fmi run` of both; both systems with crash isolation (master.isolation); the
 realistic loop's C twins and its 400-run Monte Carlo against LOS + PID (docs/realism.md);
 ratios, cost against the horizon, peak memory of a 3600 s run, and where the time goes.
 
@@ -26,7 +27,7 @@ import tempfile
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "benchmarks"))
 SYSTEM = ROOT / "systems" / "paper.ssd"
 NATIVE = ROOT / "systems" / "paper_native.ssd"
@@ -91,6 +92,12 @@ def in_process_run(stop: float):
     from auv_fmi.studies.closed_loop import Scenario, simulate
 
     return lambda: simulate(Scenario(stop_time=stop, step=STEP))
+
+
+def realistic_in_process_run(stop: float):
+    from auv_fmi.studies.realistic import RealisticScenario, simulate
+
+    return lambda: simulate(RealisticScenario(stop_time=stop, step=STEP))
 
 
 def plain_loop(system: Path, stop: float, outputs: list[str]) -> tuple[float, list[float]]:
@@ -217,6 +224,8 @@ def main() -> int:
         walls[name[:3]] = wall = measure_wall()
         print(f"{name:34s} {wall:9.2f} {1e6 * wall / steps:9.1f}")
     a, c, d = walls["(a)"], walls["(c)"], walls["(d)"]
+    wall = median_time(realistic_in_process_run(args.horizon), args.repeats)
+    print(f"{'(q) realistic loop, pure cores':34s} {wall:9.2f} {1e6 * wall / steps:9.1f}")
     print(f"\na/d = {a / d:.2f}   (target <= 1.5)")
     print(f"c/a = {c / a:.2f}   (target >= 2, aim 3)")
     native = {

@@ -93,3 +93,13 @@ def test_errors_are_the_co_simulations(systems, tmp_path):
                "must be > 0")
     assert message in co.stderr and message in ip.stderr
     assert co.stderr.count("must be > 0") == 1  # said once, not also by the FMU's log line
+
+
+@pytest.mark.parametrize("algorithm", ["gauss-seidel", "jacobi"])
+def test_a_multi_rate_system_equals_the_co_simulation_bit_for_bit(paper_ssd, algorithm):
+    """systems/realistic.ssd: the controller steps every 0.1 s, the others every 0.01 s
+    (auv_fmi.running.engine keeps the master's multi-rate rules)."""
+    ssd = paper_ssd.with_name("realistic.ssd")
+    ours = in_process(ssd, stop_time=3.0, algorithm=algorithm)
+    same(ours, simulate(ssd, stop_time=3.0, algorithm=algorithm))
+    assert ours.info["component_steps"] == {"controller": 0.1}

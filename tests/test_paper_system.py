@@ -15,7 +15,7 @@ from auv_fmi.studies.closed_loop import Scenario
 from auv_fmi.studies.closed_loop import simulate as in_process
 from master import simulate
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parent.parent
 
 
 def test_gauss_seidel_equals_the_in_process_loop_at_every_step(paper_ssd):
@@ -121,3 +121,16 @@ def test_cli_errors_are_clear(paper_ssd, args, words):
     assert done.returncode != 0
     assert words in done.stderr
     assert "Traceback" not in done.stderr
+
+
+def test_the_in_process_loop_is_the_system_files(paper_ssd, tmp_path):
+    """auv_fmi.studies.closed_loop runs the connections and the order of
+    systems/paper.ssd, as auv_fmi.studies.systems describes them."""
+    from auv_fmi.studies.systems import PAPER_CONNECTIONS, PAPER_ORDER
+    from master.ssp import read_system
+
+    system = read_system(paper_ssd, tmp_path)
+    links = {(c.start.component, c.start.variable, c.end.component, c.end.variable)
+             for c in system.connections}
+    assert links == set(PAPER_CONNECTIONS) and len(links) == len(PAPER_CONNECTIONS)
+    assert tuple(simulate(paper_ssd, stop_time=0.1).info["order"]) == PAPER_ORDER

@@ -4,11 +4,13 @@ Every component is the slave class whose code its FMU carries (plant_fmu.slave_a
 ...), instantiated in this process from this checkout; the system's bindings, the
 ``.ssv`` files and the run's values are set on it, and it is connected, initialised,
 stepped and recorded exactly as the co-simulation master does (same settings, Jacobi or
-Gauss-Seidel order, recorded variables and output interval, start values in the FMI
-state they belong to). Values pass between the components as Python floats, which is
-what the master passes through C doubles, so the results equal the co-simulation's bit
-for bit (tests/test_in_process.py). The FMUs' model descriptions are still read: they
-are the components' interface that the system file is checked against.
+Gauss-Seidel order, components with their own steps, recorded variables and output
+interval, start values in the FMI state they belong to): the steps are the in-process
+engine's (auv_fmi.running.engine), the master's sampling rules. Values pass between the
+components as Python floats, which is what the master passes through C doubles, so the
+results equal the co-simulation's bit for bit (tests/test_in_process.py). The FMUs'
+model descriptions are still read: they are the components' interface that the system
+file is checked against.
 
 A component whose FMU has no Python slave here (AUVPlantC, a third-party FMU) cannot run
 in-process: that is an :class:`InProcessError`, as is anything else the loop cannot do.
@@ -21,6 +23,7 @@ import logging
 from collections.abc import Callable, Mapping
 from pathlib import Path
 
+from auv_fmi.running.engine import Timing, advance
 from master import Runner
 from master.errors import MasterError
 from master.fmi_logging import LEVELS
@@ -92,9 +95,6 @@ def simulate(system: str | Path, stop_time: float | None = None, step: float | N
     """:func:`master.simulate` for a system of this project's FMUs, without FMI."""
     with Runner(system, stop_time, step, None, algorithm, parameter_files, record,
                 output_interval, order) as runner:
-        if runner.settings.ratios:
-            raise InProcessError("components with their own step (multi-rate) run only in "
-                                 "the co-simulation")
         bindings = runner.bind(parameters)
         components = {name: Component(name, runner.checked.descriptions[name]
                                       .coSimulation.modelIdentifier)
@@ -102,30 +102,54 @@ def simulate(system: str | Path, stop_time: float | None = None, step: float | N
         return _run(runner, components, bindings, results_file, keep, progress)
 
 
+class SlaveBlock:
+    """A :class:`Component` as the engine drives it: its inputs written from the outputs
+    the others show (a Real through a C double: a Python float, times the connection's
+    factor, plus its offset), its outputs shown as read after its step."""
+
+    def __init__(self, component: Component, read: set[str]):
+        self.component, self.read = component, sorted(read)
+        self.links: list[tuple] = []  # (setter, source block, output, factor, offset, real)
+        self.shown: dict[str, object] = {}
+
+    def pull(self) -> None:
+        for setter, source, output, factor, offset, real in self.links:
+            value = source.shown[output]
+            setter(float(value) * factor + offset if real else value)
+
+    def step(self, t: float, h: float) -> None:
+        component = self.component
+        component.call("fmi2DoStep", component.slave.do_step, t, h, time=t)
+
+    def publish(self) -> None:
+        get = self.component.get
+        self.shown = {name: get(name) for name in self.read}
+
+
 def _run(runner: Runner, components: dict[str, Component],
          bindings: dict[str, dict[str, object]], results_file, keep, progress) -> Results:
     s = runner.settings
     checked = runner.checked
-    into: dict[str, list] = {name: [] for name in components}
+    read: dict[str, set[str]] = {name: set() for name in components}
+    for c in runner.description.connections:
+        read[c.start.component].add(c.start.variable)
+    for e in runner.record:
+        read[e.component].add(e.variable)
+    blocks = {name: SlaveBlock(component, read[name])
+              for name, component in components.items()}
     for c in runner.description.connections:
         real = checked.variable(c.end).type == "Real"
-        into[c.end.component].append((c.end.variable, components[c.start.component],
-                                      c.start.variable, c.factor, c.offset, real))
-
-    def write(name: str) -> None:  # as through C: a Real becomes a Python float
-        target = components[name]
-        for variable, source, output, factor, offset, real in into[name]:
-            value = source.get(output)
-            target.variables[variable].setter(float(value) * factor + offset if real
-                                              else value)
-
+        target = components[c.end.component]
+        blocks[c.end.component].links.append((
+            target.variables[c.end.variable].setter, blocks[c.start.component],
+            c.start.variable, c.factor, c.offset, real))
     convert = {"Real": float, "Integer": int, "Enumeration": int, "Boolean": bool,
                "String": str}
-    record = [(components[e.component], e.variable, convert[checked.variable(e).type])
+    record = [(blocks[e.component], e.variable, convert[checked.variable(e).type])
               for e in runner.record]
 
     def row() -> list:
-        return [kind(c.get(v)) for c, v, kind in record]
+        return [kind(block.shown[v]) for block, v, kind in record]
 
     recorder = Recorder([str(e) for e in runner.record], s.steps // s.output_every + 1,
                         Path(results_file) if results_file else None, keep,
@@ -141,29 +165,21 @@ def _run(runner: Runner, components: dict[str, Component],
             component.set({k: v for k, v in bindings[name].items()
                            if checked.variables[name][k].causality == "input"})
         for phase in ("in", "after"):
-            for name in components:
-                write(name)
+            for block in blocks.values():  # each input from its source's output as it is
+                for source in {link[1] for link in block.links}:
+                    source.publish()
+                block.pull()
             if phase == "in":
                 for component in components.values():
                     component.call("fmi2ExitInitializationMode",
                                    component.slave.exit_initialization_mode, time=s.start_time)
+        for block in blocks.values():
+            block.publish()
         recorder.record(s.start_time, row())
-        jacobi = s.algorithm == "jacobi"
-        order = [(name, components[name]) for name in runner.order]
-        for k in range(s.steps):
-            t, t_next = s.time(k), s.time(k + 1)
-            h = t_next - t
-            if jacobi:
-                for name, _ in order:
-                    write(name)
-            for name, component in order:
-                if not jacobi:
-                    write(name)
-                component.call("fmi2DoStep", component.slave.do_step, t, h, time=t)
-            if (k + 1) % s.output_every == 0:
-                recorder.record(t_next, row())
-            if progress is not None:
-                progress(t_next, s.start_time, s.stop_time)
+        every = {name: n for name, n, _ in s.ratios}
+        advance([(blocks[name], every.get(name, 1)) for name in runner.order],
+                Timing(s.start_time, s.stop_time, s.step, s.steps, s.output_every),
+                s.algorithm == "jacobi", lambda t: recorder.record(t, row()), progress)
         for component in components.values():
             component.slave.terminate()
     finally:
@@ -172,4 +188,6 @@ def _run(runner: Runner, components: dict[str, Component],
             "in_process": True, "start_time": s.start_time, "stop_time": s.stop_time,
             "step": s.step, "output_interval": s.step * s.output_every, "order": runner.order,
             "parameters": effective_parameters(checked, bindings)}
+    if s.ratios:
+        info["component_steps"] = {name: value for name, _, value in s.ratios}
     return recorder.results(info)

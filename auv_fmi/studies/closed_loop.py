@@ -1,11 +1,13 @@
-"""The paper scenario as an in-process closed loop of the three pure cores, no FMI.
+"""The paper scenario in process on the three pure cores, no FMI.
 
-Same sampling as the co-simulation with the controller stepping first (Gauss-Seidel order
-controller -> plant, reference): at each communication point t_k the controller samples
-the plant state and the reference at t_k and computes the thrust, which the plant holds
-over [t_k, t_k + h]. Recorded like the co-simulation master records: at t_k the plant and
-reference outputs at t_k and the controller outputs of its latest step (those computed at
-t_{k-1}, held over [t_{k-1}, t_k]; before the first step, its initial outputs).
+The loop is systems/paper.ssd's (auv_fmi.studies.systems: PAPER_CONNECTIONS, and its
+Gauss-Seidel order controller -> reference -> plant), run by the in-process engine's
+pure-core mode (auv_fmi.running.cores) with the master's sampling rules: at each
+communication point t_k the controller samples the plant state and the reference at t_k
+and computes the thrust, which the plant holds over [t_k, t_k + h]. Recorded like the
+co-simulation master records: at t_k the plant and reference outputs at t_k and the
+controller outputs of its latest step (those computed at t_{k-1}, held over
+[t_{k-1}, t_k]; before the first step, its initial outputs).
 """
 
 from __future__ import annotations
@@ -14,8 +16,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from auv_fmi.running import cores
+from auv_fmi.running.cores import ControllerBlock, PlantBlock, ReferenceBlock
+from auv_fmi.running.engine import Timing
+from auv_fmi.studies.systems import PAPER_CONNECTIONS, PAPER_ORDER
 from controller_fmu import OUTPUTS, ARCController, ARCParameters
-from master.simulation import communication_time
 from plant_fmu.core import STATE_NAMES, AUVPlantModel, Disturbance, VehicleParameters
 from reference_fmu.core import OUTPUT_NAMES, Helix
 
@@ -38,31 +43,16 @@ def simulate(scenario: Scenario | None = None) -> dict[str, np.ndarray]:
     """Run ``scenario``; return ``time`` and one array per ``component.variable``, named
     as in the co-simulation's results (plant.x, reference.x_d, controller.tau_u, ...)."""
     sc = scenario or Scenario()
-    plant = AUVPlantModel(sc.vehicle, sc.disturbance, tuple(sc.initial_state), sc.h_max)
-    controller = ARCController(sc.controller)
-    n = round(sc.stop_time / sc.step)
-    if abs(n * sc.step - sc.stop_time) > 1e-9 * max(1.0, sc.stop_time):
-        raise ValueError(f"stop time {sc.stop_time} is not a multiple of the step {sc.step}")
-    states = np.empty((n + 1, 8))
-    refs = np.empty((n + 1, 12))
-    outs = np.empty((n + 1, len(OUTPUTS)))
-    states[0] = plant.state
-    refs[0] = sc.helix.evaluate(0.0)
-    outs[0] = [controller.outputs[name] for name in OUTPUTS]
-    for k in range(n):
-        # communication points and steps as the master makes them
-        t = communication_time(k, 0.0, sc.step)
-        h = communication_time(k + 1, 0.0, sc.step) - t
-        out = controller.step(t, h, plant.state, refs[k])
-        plant.step(t, h, out["tau_u"], out["tau_r"], out["tau_w"])
-        states[k + 1] = plant.state
-        refs[k + 1] = sc.helix.evaluate(t + h)  # as the FMU does
-        outs[k + 1] = [out[name] for name in OUTPUTS]
-    results = {"time": np.array([communication_time(k, 0.0, sc.step) for k in range(n + 1)])}
-    results |= {f"plant.{name}": states[:, i] for i, name in enumerate(STATE_NAMES)}
-    results |= {f"reference.{name}": refs[:, i] for i, name in enumerate(OUTPUT_NAMES)}
-    results |= {f"controller.{name}": outs[:, i] for i, name in enumerate(OUTPUTS)}
-    return results
+    timing = Timing.over(sc.stop_time, sc.step)
+    blocks = {
+        "controller": ControllerBlock(ARCController(sc.controller)),
+        "reference": ReferenceBlock(sc.helix),
+        "plant": PlantBlock(AUVPlantModel(sc.vehicle, sc.disturbance,
+                                          tuple(sc.initial_state), sc.h_max)),
+    }
+    return cores.run(blocks, PAPER_CONNECTIONS, PAPER_ORDER,
+                     timing,
+                     {"plant": STATE_NAMES, "reference": OUTPUT_NAMES, "controller": OUTPUTS})
 
 
 def with_parameters(scenario: Scenario, parameters: dict[str, float | bool]) -> Scenario:

@@ -3,7 +3,8 @@
 ``systems/realistic_native.ssd`` and ``systems/realistic_lospid_native.ssd`` (the C twins
 of every FMU of the first two: no Python in the loop, for Monte Carlo studies), the same
 loop. ``python -m auv_fmi.studies.systems`` rewrites them; tests/test_realistic.py keeps
-them equal to what this module writes.
+them equal to what this module writes. The in-process loops of the studies take their
+connections and order from here too (auv_fmi.studies.realistic, closed_loop).
 
 The loop (docs/realism.md): the plant's true state goes to the sensors, their reports to
 the navigation filter, its estimate (under the plant's names) to the controller, the
@@ -17,8 +18,6 @@ from __future__ import annotations
 
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
-
-from auv_fmi.studies.realistic import REALISTIC_ARC, REALISTIC_NAVIGATION
 
 ROOT = Path(__file__).resolve().parents[2]
 STATE = ("x", "y", "z", "psi", "u", "v", "r", "w")
@@ -35,6 +34,29 @@ CHANNEL_TIMES = ("position_time", "depth_time", "heading_time", "yaw_rate_time",
 CURRENT = ("current_x", "current_y", "current_z")
 ORDER = ("sensors", "navigation", "controller", "thrusters", "plant", "current", "reference")
 STEP, CONTROLLER_STEP = 0.01, 0.1
+#: What systems/realistic.ssd sets on ARCController (docs/realism.md, "The controller's
+#: settings"): the thrusters' lag; as the noise of its inputs, the navigation filter's
+#: steady-state standard deviations (its sd_* outputs in the default loop, rounded up);
+#: and bounds of +-40 N for the constant world-frame forces, which here carry the
+#: current's drag (about 12 N at 0.1 m/s) besides the paper's 10 N.
+REALISTIC_ARC = {"thrust_lag": 0.2, "position_noise": 0.01,
+                 "depth_noise": 0.005, "heading_noise": 0.0008, "yaw_rate_noise": 0.0005,
+                 "velocity_noise": 0.0025, "sigma_u_min": -40.0, "sigma_u_max": 40.0,
+                 "sigma_v_min": -40.0, "sigma_v_max": 40.0, "acceleration_inputs": True,
+                 "force_inputs": True}
+#: What both realistic systems set on the navigation filter: it is given the commanded
+#: thrust and lags it as the thrusters do.
+REALISTIC_NAVIGATION = {"thrust_lag": 0.2}
+
+
+
+#: systems/paper.ssd: the reference and the plant's state into the controller, its thrust
+#: into the plant, name to name; the controller steps first
+PAPER_CONNECTIONS = tuple(
+    [("reference", d, "controller", d) for d in REFERENCE]
+    + [("plant", s, "controller", s) for s in STATE]
+    + [("controller", t, "plant", t) for t in THRUST])
+PAPER_ORDER = ("controller", "reference", "plant")
 
 #: component -> FMU (relative to systems/) per system
 COMPONENTS = {
