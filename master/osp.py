@@ -110,7 +110,7 @@ class Groups:
         self.groups: dict[str, tuple[list[str], list[str]]] = {}
         if path is None:
             return
-            root = parse_xml(path)
+        root = parse_xml(path)
         top = next((e for e in root.iter() if isinstance(e.tag, str)
                     and etree.QName(e).localname == "VariableGroups"), None)
         for group in [e for e in top if isinstance(e.tag, str)] if top is not None else []:
