@@ -46,6 +46,23 @@ def _build(args: argparse.Namespace) -> int:
     return 0
 
 
+# ---------------------------------------------------------------------------- export
+def _export(args: argparse.Namespace) -> int:
+    from auv_fmi.packaging.export import BuildError, export
+    from auv_fmi.packaging.osp_groups import file_name
+
+    try:
+        fmu = export(Path(args.script), Path(args.out),
+                     tuple(Path(p) for p in args.project_files), args.fmi_version, args.osp,
+                     args.class_name, args.state)
+    except BuildError as error:
+        return _fail("export", error)
+    print(f"exported {fmu}")
+    if args.osp:
+        print(f"wrote {fmu.with_name(file_name(fmu.stem))}")
+    return 0
+
+
 # ---------------------------------------------------------------------------- run
 def _write_info(path: Path, info: dict) -> None:
     """``run.json`` or ``sweep.json``: how the results were made."""
@@ -261,7 +278,7 @@ def _pack(args: argparse.Namespace) -> int:
 
 
 def _check_native(args: argparse.Namespace) -> int:
-    from auv_fmi.runners.native import NativeHostError, check_native
+    from auv_fmi.runners.native import NativeHostError, check_native, plain_pythonfmu
 
     if args.platform or args.fmu.endswith(".ssd"):
         return _check_platforms(args)
@@ -272,9 +289,15 @@ def _check_native(args: argparse.Namespace) -> int:
     sys.stderr.write(done.stderr)
     sys.stdout.write(done.stdout)
     if done.returncode != 0:
+        hint = ""
+        if plain_pythonfmu(Path(args.fmu)):
+            hint = ("\nIt is a plain pythonfmu FMU: its binary needs a Python the host has "
+                    "loaded already. `auv-fmi export SCRIPT.py` packages the same slave with "
+                    "a launcher that starts its own Python and reports the slave's errors "
+                    "as fmi2Error (docs/exporting.md).")
         return _fail("check-native", RuntimeError(
             f"{args.fmu} failed in the native host (exit code {done.returncode}); the "
-            "FMU's messages are above"))
+            f"FMU's messages are above{hint}"))
     print(f"{args.fmu}: loads, runs and exits cleanly in a native host without Python "
           "settings")
     return 0
@@ -578,6 +601,25 @@ def parser() -> argparse.ArgumentParser:
     build.add_argument("--no-status-bridge", dest="status_bridge", action="store_false",
                        help="keep pythonfmu's binary alone (errors then show as fmi2Discard)")
     build.set_defaults(run=_build)
+
+    export = command("export", help="package a pythonfmu slave of your own as the "
+                     "project's FMUs are: it then runs in every FMI host (docs/exporting.md)")
+    export.add_argument("script", metavar="SCRIPT.py", help="the slave's script")
+    export.add_argument("--project-files", nargs="+", action="extend", default=[],
+                        metavar="PATH", help="folders and files the slave imports or reads, "
+                                             "bundled into the FMU (as pythonfmu's)")
+    export.add_argument("--out", default="fmus", help="folder for the FMU (default: fmus)")
+    export.add_argument("--fmi-version", choices=("2", "3"), default="2",
+                        help="FMI version (3: not yet, see docs/exporting.md)")
+    export.add_argument("--osp", action="store_true",
+                        help="also write the OSP model description beside the FMU")
+    export.add_argument("--class", dest="class_name", metavar="NAME",
+                        help="the slave class, if the script has several")
+    export.add_argument("--state", action="store_true",
+                        help="declare the slave's registered variables all of its state: the "
+                             "FMU then saves and restores it (a slave with its own "
+                             "_get_fmu_state and _set_fmu_state gets FMU state anyway)")
+    export.set_defaults(run=_export)
 
     run = command("run", help="co-simulate an SSP system or one FMU (or run it in-process)")
     run.add_argument("system", nargs="?", help="system file (.ssd, .ssp) or one FMU (.fmu)")

@@ -1,30 +1,23 @@
-"""Build the project's FMUs with pythonfmu, then post-process them: units in
-modelDescription.xml (auv_fmi.packaging.units), the status bridge in front of pythonfmu's binary,
-and resources/python_host.cfg, the Python this build ran in, which the bridge starts in a
-native host (fmu_common/python_host.c).
+"""Build the project's FMUs: the pythonfmu ones through auv_fmi.packaging.export's
+:func:`~auv_fmi.packaging.export.export_slave` (pythonfmu, then units in
+modelDescription.xml, the status bridge in front of pythonfmu's binary, and
+resources/python_host.cfg, the Python this build ran in, which the bridge starts in a
+native host: the same function ``auv-fmi export`` builds a user's slave with), and the C
+FMUs and their FMI 3.0 editions.
 
-Each FMU is built by pythonfmu's own command line in a child process, so that the slave
-modules imported while building do not stay in this interpreter.
-
-Every FMU runs the code it carries. All pythonfmu FMUs in a process share one
-interpreter, so a bundled package named like one the host (or another FMU) already
-imported would be taken from ``sys.modules`` instead of the FMU's resources. The build
-therefore bundles each package and the slave script under a name tagged with a hash of
-their content (``controller_fmu`` becomes e.g. ``controller_fmu_3f2a9c1e``), with the
-imports rewritten (:func:`bundle`): FMUs built from the same sources share the names
-(same code), any change gives new ones.
+Every FMU runs the code it carries: the packages and the slave script are bundled under
+names tagged with a hash of their content (``controller_fmu`` becomes e.g.
+``controller_fmu_3f2a9c1e``, auv_fmi.packaging.export.bundle), because all pythonfmu
+FMUs in a process share one interpreter.
 """
 
 from __future__ import annotations
 
 import hashlib
 import logging
-import re
 import shutil
-import site
 import subprocess
 import sys
-import sysconfig
 import tempfile
 import zipfile
 from dataclasses import dataclass
@@ -34,33 +27,36 @@ import fmpy
 from fmpy import read_model_description
 
 from auv_fmi.packaging import osp_groups
+from auv_fmi.packaging.export import (  # the pythonfmu side, also auv-fmi export's
+    BRIDGE_INNER,
+    COMMON,
+    PYTHON_HOST_CONFIG,
+    ROOT,
+    STATE_OPTIONS,
+    BuildError,
+    FmuSpec,
+    bundle,
+    compile_bridge,
+    export_slave,
+)
 from auv_fmi.packaging.fmi3_edition import write_edition
-from auv_fmi.packaging.units import add_units
 
 log = logging.getLogger(__name__)
 
-ROOT = Path(__file__).resolve().parents[2]
-COMMON = ROOT / "fmu_common"
-BRIDGE_SOURCES = (COMMON / "status_bridge.c", COMMON / "python_host.c")
-BRIDGE_INNER = "pythonfmu-export.so"  # must match INNER_NAME in status_bridge.c
-PYTHON_HOST_CONFIG = "python_host.cfg"  # must match PYTHON_HOST_CONFIG in python_host.h
-
-
-@dataclass(frozen=True)
-class FmuSpec:
-    """One FMU of the project: its model identifier, slave script and packages it needs.
-
-    ``guarded``: the slave derives from fmu_common.slave.GuardedSlave, which answers the
-    status bridge's query; only then is the bridge installed (a plain pythonfmu slave
-    would raise on the hidden value reference, which pythonfmu turns into fmi2Fatal).
-    """
-
-    identifier: str
-    script: Path
-    packages: tuple[Path, ...]
-    guarded: bool = True
-
-
+__all__ = [
+    "BRIDGE_INNER",
+    "COMMON",
+    "C_FMUS",
+    "FMUS",
+    "PYTHON_HOST_CONFIG",
+    "ROOT",
+    "STATE_OPTIONS",
+    "BuildError",
+    "FmuSpec",
+    "build_all",
+    "build_c_fmu",
+    "bundle",
+]
 FMUS = (
     FmuSpec("AUVPlant", ROOT / "plant_fmu" / "slave_auvplant.py", (ROOT / "plant_fmu", COMMON)),
     FmuSpec("HelixReference", ROOT / "reference_fmu" / "slave_helixreference.py",
@@ -79,10 +75,6 @@ FMUS = (
     FmuSpec("NavigationFilter", ROOT / "navigation_fmu" / "slave_navigationfilter.py",
             (ROOT / "navigation_fmu", ROOT / "plant_fmu", ROOT / "thruster_fmu", COMMON)),
 )
-
-
-#: Every FMU saves, restores and serialises its complete state (GuardedSlave).
-STATE_OPTIONS = ("--handle-state", "--serialize-state")
 
 
 #: FMUs written in C against the FMI headers that fmpy ships: folder with
@@ -130,158 +122,6 @@ def with_fmi3_editions(ssd: str) -> str:
 def c_fmu_version(identifier: str) -> str:
     """The fmiVersion of the C FMU ``identifier`` of :data:`C_FMUS`."""
     return "3.0" if identifier in FMI3_EDITIONS else fmi_version(C_FMUS[identifier])
-
-
-class BuildError(RuntimeError):
-    """An FMU could not be built."""
-
-
-def _sources(spec: FmuSpec) -> list[tuple[str, Path]]:
-    """(name inside the FMU, file) of the script and every file of its packages."""
-    files = [(spec.script.name, spec.script)]
-    for package in spec.packages:
-        files += [(path.relative_to(package.parent).as_posix(), path)
-                  for path in sorted(package.rglob("*"))
-                  if path.is_file() and "__pycache__" not in path.parts]
-    return files
-
-
-def bundle(spec: FmuSpec, folder: Path) -> FmuSpec:
-    """A copy of ``spec``'s script and packages in ``folder``, each named with a tag that
-    is a hash of all their content, the imports of those packages rewritten to match."""
-    digest = hashlib.sha256()
-    for name, path in _sources(spec):
-        digest.update(name.encode() + b"\0" + path.read_bytes() + b"\0")
-    tag = digest.hexdigest()[:8]
-    renamed = {package.name: f"{package.name}_{tag}" for package in spec.packages}
-    pattern = re.compile(r"^(\s*(?:from|import)\s+)(" + "|".join(map(re.escape, renamed)) +
-                         r")\b", re.MULTILINE) if renamed else None
-
-    def copy(source: Path, target: Path) -> None:
-        target.parent.mkdir(parents=True, exist_ok=True)
-        if source.suffix == ".py" and pattern is not None:
-            text = source.read_text(encoding="utf-8")
-            target.write_text(pattern.sub(lambda m: m.group(1) + renamed[m.group(2)], text),
-                              encoding="utf-8")
-        else:
-            shutil.copy2(source, target)
-
-    packages = []
-    for package in spec.packages:
-        target = folder / renamed[package.name]
-        for path in package.rglob("*"):
-            if path.is_file() and "__pycache__" not in path.parts:
-                copy(path, target / path.relative_to(package))
-        packages.append(target)
-    script = folder / f"{spec.script.stem}_{tag}.py"
-    copy(spec.script, script)
-    return FmuSpec(spec.identifier, script, tuple(packages), spec.guarded)
-
-
-def build_pythonfmu(spec: FmuSpec, out: Path, options: tuple[str, ...] = ()) -> Path:
-    """Run ``pythonfmu build`` for ``spec`` into ``out``; return the FMU path."""
-    out.mkdir(parents=True, exist_ok=True)
-    command = [sys.executable, "-m", "pythonfmu", "build", "-f", str(spec.script),
-               "-d", str(out), *options, *map(str, spec.packages)]
-    done = subprocess.run(command, capture_output=True, text=True, cwd=ROOT)
-    fmu = out / f"{spec.identifier}.fmu"
-    if done.returncode != 0 or not fmu.exists():
-        raise BuildError(f"pythonfmu could not build {fmu}:\n{done.stdout}{done.stderr}")
-    return fmu
-
-
-def compile_bridge(workdir: Path) -> Path | None:
-    """Compile the status bridge for this platform and this Python's headers; None if
-    that is not possible here."""
-    compiler = shutil.which("cc") or shutil.which("gcc")
-    if not sys.platform.startswith("linux") or compiler is None:
-        log.warning("no C compiler (or not Linux): FMUs are built without the status bridge; "
-                    "their errors show as fmi2Discard instead of fmi2Error, and a native "
-                    "host must provide Python itself (docs/importing.md)")
-        return None
-    target = workdir / "status_bridge.so"
-    include = Path(fmpy.__file__).parent / "c-code"
-    python_include = sysconfig.get_paths()["include"]
-    # -z defs: no symbol may stay undefined; libpython is looked up at run time, not linked.
-    command = [compiler, "-O2", "-Wall", "-shared", "-fPIC", f"-I{include}",
-               f"-I{python_include}", "-o", str(target), *map(str, BRIDGE_SOURCES),
-               "-Wl,-z,defs", "-ldl", "-lpthread"]
-    done = subprocess.run(command, capture_output=True, text=True)
-    if done.returncode != 0:
-        raise BuildError(f"cannot compile {', '.join(map(str, BRIDGE_SOURCES))}:\n"
-                         f"{done.stderr}")
-    return target
-
-
-def third_party_imports(spec: FmuSpec) -> list[str]:
-    """The top-level modules outside the standard library, pythonfmu and the FMU's own
-    packages that the slave script imports (numpy for the controllers), found by
-    importing it in a child process."""
-    own = {package.name for package in spec.packages} | {"pythonfmu"}
-    probe = (
-        "import sys, runpy\n"
-        f"sys.path[:0] = {[str(p.parent) for p in spec.packages]!r}\n"
-        "before = set(sys.modules)\n"
-        f"runpy.run_path({str(spec.script)!r})\n"
-        "top = {m.split('.')[0] for m in set(sys.modules) - before}\n"
-        f"print(','.join(sorted(m for m in top if m not in sys.stdlib_module_names "
-        f"and not m.startswith('_') and m not in {sorted(own)!r})))\n")
-    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
-                          cwd=ROOT)
-    if done.returncode != 0:
-        raise BuildError(f"cannot import {spec.script}:\n{done.stderr}")
-    return [m for m in done.stdout.strip().split(",") if m]
-
-
-def python_host_config(requires: list[str]) -> str:
-    """resources/python_host.cfg: the Python of this build, for a native host
-    (fmu_common/python_host.c reads it; the AUV_FMI_* variables override it)."""
-    libpython = Path(sysconfig.get_config_var("LIBDIR") or "") / (
-        sysconfig.get_config_var("INSTSONAME") or "")
-    if not sysconfig.get_config_var("Py_ENABLE_SHARED"):
-        log.warning("this Python has no shared libpython: a native host of the FMUs needs "
-                    "AUV_FMI_LIBPYTHON set to one (docs/importing.md)")
-        libpython = Path("")
-    values = {
-        "version": f"{sys.version_info.major}.{sys.version_info.minor}",
-        "libpython": str(libpython) if libpython.name else "",
-        "home": sys.base_prefix,
-        "sitepackages": ":".join(site.getsitepackages()),
-        "requires": ",".join(requires),
-        "executable": sys.executable,
-    }
-    lines = ["# The Python this FMU was built with, which its Linux binary starts in a host",
-             "# without Python. Overridden by AUV_FMI_LIBPYTHON, AUV_FMI_PYTHONHOME,",
-             "# AUV_FMI_SITE_PACKAGES (docs/importing.md). Written by auv-fmi build."]
-    return "\n".join(lines + [f"{key}={value}" for key, value in values.items()]) + "\n"
-
-
-def postprocess(fmu: Path, identifier: str, bridge: Path | None,
-                host_config: str | None = None) -> None:
-    """Rewrite pythonfmu's ``fmu`` once: units in modelDescription.xml (auv_fmi.packaging.units);
-    if ``bridge`` is given, the status bridge in front of pythonfmu's linux64 binary
-    (which moves to ``binaries/linux64/pythonfmu-export.so``) and ``host_config`` as
-    resources/python_host.cfg."""
-    binary = f"binaries/linux64/{identifier}.so"
-    inner = f"binaries/linux64/{BRIDGE_INNER}"
-    with zipfile.ZipFile(fmu) as source:
-        entries = [(info, source.read(info)) for info in source.infolist()]
-    names = {info.filename for info, _ in entries}
-    if bridge is not None and (binary not in names or inner in names):
-        raise BuildError(f"{fmu}: unexpected layout for the status bridge ({binary})")
-    temporary = fmu.with_suffix(".tmp")
-    with zipfile.ZipFile(temporary, "w", zipfile.ZIP_DEFLATED) as target:
-        for info, data in entries:
-            if info.filename == "modelDescription.xml":
-                target.writestr(info, add_units(data))
-            elif bridge is not None and info.filename == binary:
-                target.writestr(inner, data)
-                target.write(bridge, binary)
-            else:
-                target.writestr(info, data)
-        if bridge is not None and host_config is not None:
-            target.writestr(f"resources/{PYTHON_HOST_CONFIG}", host_config)
-    temporary.replace(fmu)
 
 
 def have_c_toolchain() -> bool:
@@ -488,15 +328,8 @@ def build_all(out: Path, specs: tuple[FmuSpec, ...] = FMUS, status_bridge: bool 
         c_fmus = C_FMUS if specs is FMUS else {}
     with tempfile.TemporaryDirectory(prefix="auv_fmi_build_") as workdir:
         bridge = compile_bridge(Path(workdir)) if status_bridge else None
-        for spec in specs:
-            spec = bundle(spec, Path(workdir) / spec.identifier)
-            fmu = build_pythonfmu(spec, out, STATE_OPTIONS)
-            if bridge is not None and spec.guarded:
-                config = python_host_config(third_party_imports(spec))
-                postprocess(fmu, spec.identifier, bridge, config)
-            else:
-                postprocess(fmu, spec.identifier, None)
-            built.append(fmu)
+        for spec in specs:  # as auv-fmi export builds a user's slave
+            built.append(export_slave(spec, out, bridge, Path(workdir)))
     if c_fmus and not have_c_toolchain():
         log.warning("no C compiler or cmake: %s not built", ", ".join(c_fmus))
     else:

@@ -14,6 +14,7 @@ import os
 import shutil
 import subprocess
 import tempfile
+import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -141,6 +142,19 @@ def fmu_args(folder: Path, inputs: dict[str, float] | None = None) -> list[str]:
 def minimal_environment(home: Path, **extra: str) -> dict[str, str]:
     """What ``env -i PATH=/usr/bin:/bin HOME=...`` gives, plus ``extra``."""
     return {"PATH": "/usr/bin:/bin", "HOME": str(home), **extra}
+
+
+def plain_pythonfmu(fmu: Path) -> bool:
+    """True if ``fmu`` is a pythonfmu FMU without this project's launcher (its
+    resources have pythonfmu's slavemodule.txt but no python_host.cfg): its binary needs
+    a Python the host has loaded already (``auv-fmi export`` packages it with one)."""
+    try:
+        with zipfile.ZipFile(fmu) as archive:
+            names = set(archive.namelist())
+    except (OSError, zipfile.BadZipFile):
+        return False
+    return "resources/slavemodule.txt" in names and \
+        "resources/python_host.cfg" not in names
 
 
 def check_native(fmu: Path, steps: int = 1000, step: float = 0.01, instances: int = 2,
