@@ -26,17 +26,24 @@ from reference_fmu.core import OUTPUT_NAMES, Helix
 
 
 @dataclass
-class Scenario:
-    """Everything one run needs; defaults: the paper's scenario, Section IV."""
+class LoopScenario:
+    """What every in-process loop of the plant needs: the vehicle, its disturbance, the
+    reference, the start, the plant's integration step and the run's horizon."""
 
     vehicle: VehicleParameters = field(default_factory=VehicleParameters)
     disturbance: Disturbance = field(default_factory=Disturbance)
     helix: Helix = field(default_factory=Helix)
-    controller: ARCParameters = field(default_factory=ARCParameters)
     initial_state: tuple[float, ...] = (0.0,) * 8
     h_max: float = 0.001
     stop_time: float = 300.0
     step: float = 0.01
+
+
+@dataclass
+class Scenario(LoopScenario):
+    """Everything one run needs; defaults: the paper's scenario, Section IV."""
+
+    controller: ARCParameters = field(default_factory=ARCParameters)
 
 
 def simulate(scenario: Scenario | None = None) -> dict[str, np.ndarray]:

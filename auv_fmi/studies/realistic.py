@@ -30,6 +30,7 @@ from auv_fmi.running.cores import (
     ThrustersBlock,
 )
 from auv_fmi.running.engine import Timing
+from auv_fmi.studies.closed_loop import LoopScenario
 from auv_fmi.studies.systems import (
     CHANNEL_TIMES,
     ORDER,
@@ -44,8 +45,7 @@ from current_fmu.core import OUTPUTS as CURRENT_OUTPUTS
 from current_fmu.core import CurrentParameters, OceanCurrent
 from lospid_fmu.core import LOSPIDController, LOSPIDParameters
 from navigation_fmu.core import NavigationFilter, NavigationParameters
-from plant_fmu.core import AUVPlantModel, Disturbance, VehicleParameters
-from reference_fmu.core import Helix
+from plant_fmu.core import AUVPlantModel
 from sensors_fmu.core import NavigationSensors, SensorParameters
 from thruster_fmu.core import ThrusterParameters, Thrusters
 
@@ -53,15 +53,12 @@ __all__ = ["REALISTIC_ARC", "REALISTIC_NAVIGATION", "RealisticScenario", "simula
 
 
 @dataclass
-class RealisticScenario:
+class RealisticScenario(LoopScenario):
     """One run of the realistic loop, every component's parameters (switched off by
     their own settings, as in the system file: ``NavigationParameters(enabled=False)``
     passes the measurements on, zero lags give instant thrust, a zero speed no
     current)."""
 
-    vehicle: VehicleParameters = field(default_factory=VehicleParameters)
-    disturbance: Disturbance = field(default_factory=Disturbance)
-    helix: Helix = field(default_factory=Helix)
     controller: ARCParameters | LOSPIDParameters = field(
         default_factory=lambda: ARCParameters(**REALISTIC_ARC))
     controller_period: float = 0.1
@@ -70,10 +67,6 @@ class RealisticScenario:
         default_factory=lambda: NavigationParameters(**REALISTIC_NAVIGATION))
     thrusters: ThrusterParameters = field(default_factory=ThrusterParameters)
     current: CurrentParameters = field(default_factory=CurrentParameters)
-    initial_state: tuple[float, ...] = (0.0,) * 8
-    h_max: float = 0.001
-    stop_time: float = 300.0
-    step: float = 0.01
 
 
 def simulate(sc: RealisticScenario) -> dict[str, np.ndarray]:
