@@ -275,3 +275,17 @@ def test_the_wave_moves_the_plants_sway_as_it_says(exported, paper_ssd):
         assert frequencies[spectrum.argmax()] == pytest.approx(0.5, abs=0.07)  # rad/s
         assert np.ptp(departure) > 1e-3  # m/s: a sway the wave makes, not round-off
     assert 1.5 < np.ptp(departures[20.0]) / np.ptp(departures[10.0]) < 2.2
+
+
+def test_the_scripts_own_folder_as_a_project_file_is_taken_as_pythonfmu_takes_it(tmp_path):
+    """``--project-files .`` beside the script (pythonfmu's habit): the helper module in
+    that folder is bundled beside the script, and the FMU runs."""
+    import auv_fmi
+
+    folder = tmp_path / "mine"
+    folder.mkdir()
+    for name in ("smoothed.py", "lowpass_gain.py"):
+        shutil.copy(DATA / name, folder / name)
+    fmu = export(folder / "smoothed.py", tmp_path / "out", (folder,))
+    result = auv_fmi.simulate(str(fmu), stop_time=1.0, step_size=0.01)
+    assert result["y"][-1] == pytest.approx(1.0 - math.exp(-1.0 / 0.5), rel=1e-12)

@@ -459,6 +459,21 @@ def guard_script(slave: SlaveClass, module: str, folder: Path) -> Path:
     return script
 
 
+def _flattened(script: Path, project_files: tuple[Path, ...]) -> tuple[Path, ...]:
+    """``project_files`` with the script's own folder, if given (as pythonfmu's
+    ``pythonfmu build -f script.py .`` takes it), replaced by what it holds: its modules
+    and data are then imported and read as beside the script."""
+    here = script.resolve().parent
+    flat: list[Path] = []
+    for path in project_files:
+        if path.is_dir() and path.resolve() == here:
+            flat += [p for p in sorted(path.iterdir()) if p.name != script.name
+                     and p.name != "__pycache__" and not p.name.startswith(".")]
+        else:
+            flat.append(path)
+    return tuple(flat)
+
+
 def export(script: Path, out: Path, project_files: tuple[Path, ...] = (),
            fmi_version: str = "2", osp: bool = False, class_name: str | None = None,
            state: bool = False) -> Path:
@@ -470,12 +485,15 @@ def export(script: Path, out: Path, project_files: tuple[Path, ...] = (),
         raise ExportError("--fmi-version 3: the FMI 3.0 editions of pythonfmu slaves "
                           "(pythonfmu3) are not built by this project yet; export as FMI "
                           "2.0 (docs/exporting.md)")
-    script, project_files = Path(script), tuple(Path(p) for p in project_files)
+    script = Path(script)
+    project_files = _flattened(script, tuple(Path(p) for p in project_files))
     slave = inspect_slave(script, project_files, class_name)
     with tempfile.TemporaryDirectory(prefix="auv_fmi_export_") as folder:
         work = Path(folder)
         if slave.guarded:  # a GuardedSlave: built as the project's own FMUs are
-            spec = FmuSpec(slave.model_name, script, project_files)
+            common = () if COMMON.resolve() in {p.resolve() for p in project_files} \
+                else (COMMON,)
+            spec = FmuSpec(slave.model_name, script, (*project_files, *common))
         else:
             source = work / "source"
             source.mkdir()
