@@ -55,6 +55,7 @@ class CoreBlock:
         self._reads = [(source, values_of(outputs), tuple(names))
                        for source, outputs, names in sources.values()]
         self.reads = bool(self._reads)
+        self.connected = {name for name, _, _ in self.links}
 
     def pull(self) -> None:
         update = self.inputs.update
@@ -99,11 +100,7 @@ class PlantBlock(CoreBlock):
         self._show(t, self.tau(self.inputs), self._current())
 
     def step(self, t: float, h: float) -> None:
-        tau = self.tau(self.inputs)
-        if self.flow is None and not self.accelerations:  # the paper's plant
-            self.outputs.update(zip(STATE_NAMES, self.model.step(t, h, *tau)))
-            return
-        current = self._current()
+        tau, current = self.tau(self.inputs), self._current()
         self.model.step(t, h, *tau, **current)
         self._show(t + h, tau, current)
 
@@ -238,7 +235,6 @@ def run(blocks: Mapping[str, CoreBlock], connections: Iterable[tuple[str, str, s
             raise KeyError(f"connection {start}.{output} -> {end}.{name}: {end} has no "
                            f"input {name}")
         target.links.append((name, source, output))
-        target.connected.add(name)
     for block in blocks.values():
         block.connect()
     for name in order:  # initialisation: each reads what the others show by then

@@ -20,7 +20,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
-from master.timing import communication_time, communication_times
+from master.timing import communication_times
 
 #: macro steps per block of communication points computed at once
 CHUNK = 4096
@@ -60,10 +60,6 @@ class Timing:
                              f"number of steps {step}")
         return cls(start, stop, step, steps)
 
-    def time(self, k: int) -> float:
-        """t_k, as the master computes it."""
-        return communication_time(k, self.start, self.step)
-
 
 def advance(blocks: Sequence[tuple[Block, int]], timing: Timing, jacobi: bool,
             record: Callable[[float], None],
@@ -77,7 +73,7 @@ def advance(blocks: Sequence[tuple[Block, int]], timing: Timing, jacobi: bool,
     output_every, longest = timing.output_every, max([n for _, n in blocks], default=1)
     for first in range(0, timing.steps, CHUNK):
         last = min(timing.steps, first + CHUNK)
-        # t_first ... t_{last + longest}, each exactly what timing.time(k) gives
+        # t_first ... t_{last + longest}, each exactly what communication_time(k) gives
         times = communication_times(first, last + longest, timing.start,
                                     timing.step).tolist()
         for k in range(first, last):
