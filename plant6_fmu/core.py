@@ -39,13 +39,17 @@ OUTPUT_NAMES = ("x", "y", "z", "psi", "u", "v", "r", "w", "udot", "vdot", "rdot"
                 "phi", "theta", "p", "q")
 
 
+#: the parameters that must be > 0 (the rest: finite; the hydrodynamic derivatives <= 0)
+POSITIVE = ("m", "volume", "rho", "g", "I_x", "I_y", "I_z")
+
+
 @dataclass(frozen=True)
 class Vehicle6Parameters:
     """Rigid body, added mass, damping and restoring forces of a 6-DOF vehicle (SI units,
     Fossen's notation: added-mass and damping derivatives are negative)."""
 
-    m: float  # kg
-    volume: float  # m3, displaced
+    m: float = 1.0  # kg
+    volume: float = 0.001  # m3, displaced (the defaults: neutral in fresh water)
     rho: float = 1000.0  # kg/m3
     g: float = 9.81  # m/s2
     x_g: float = 0.0  # m, centre of gravity in the body frame
@@ -77,10 +81,10 @@ class Vehicle6Parameters:
     N_rr: float = 0.0
 
     def __post_init__(self) -> None:
-        for f in fields(self):
+        for f in fields(self):  # in field order, which the C twin follows
             finite(f.name, getattr(self, f.name))
-        for name in ("m", "volume", "rho", "g", "I_x", "I_y", "I_z"):
-            positive(name, getattr(self, name))
+            if f.name in POSITIVE:
+                positive(f.name, getattr(self, f.name))
         for f in fields(self):
             if f.name[:1] in "XYZKMN" and getattr(self, f.name) > 0.0:
                 raise ParameterError(f"parameter {f.name} = {getattr(self, f.name)} must be "

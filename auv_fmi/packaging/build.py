@@ -74,6 +74,9 @@ FMUS = (
             (ROOT / "current_fmu", COMMON)),
     FmuSpec("NavigationFilter", ROOT / "navigation_fmu" / "slave_navigationfilter.py",
             (ROOT / "navigation_fmu", ROOT / "plant_fmu", ROOT / "thruster_fmu", COMMON)),
+    # real vehicles (docs/vehicles.md)
+    FmuSpec("AUVPlant6", ROOT / "plant6_fmu" / "slave_auvplant6.py",
+            (ROOT / "plant6_fmu", COMMON)),
 )
 
 
@@ -88,7 +91,9 @@ C_FMUS = {"AUVPlantC": ROOT / "plant_fmu" / "c",
           "NavigationSensorsC": ROOT / "sensors_fmu" / "c",
           "ThrustersC": ROOT / "thruster_fmu" / "c",
           "OceanCurrentC": ROOT / "current_fmu" / "c",
-          "NavigationFilterC": ROOT / "navigation_fmu" / "c"}
+          "NavigationFilterC": ROOT / "navigation_fmu" / "c",
+          # real vehicles (docs/vehicles.md)
+          "AUVPlant6C": ROOT / "plant6_fmu" / "c"}
 #: the FMI 3.0 edition of each (auv_fmi.packaging.fmi3_edition): identifier -> the FMI 2.0 one,
 #: whose folder C_FMUS gives for both
 FMI3_EDITIONS = {f"{name}3": name for name in C_FMUS}

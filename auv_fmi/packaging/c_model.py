@@ -84,6 +84,12 @@ MODELS = {
         "Navigation filter: EKF fusing position fix, depth, heading, gyro, DVL and "
         "accelerometers with the vehicle model, in C (same as NavigationFilter)",
         "navigation_fmu.core:NavigationParameters"),
+    # real vehicles (docs/vehicles.md)
+    "AUVPlant6C": CModel(
+        "AUVPlant6C", "plant6_fmu.slave_auvplant6:AUVPlant6", ROOT / "plant6_fmu" / "c",
+        "auvplant6_variables.h", ("auvplant6.c",),
+        "6-DOF underwater vehicle (Fossen's vectorial model), a body wrench in, in C (same "
+        "as AUVPlant6)", "plant6_fmu.core:Vehicle6Parameters"),
 }
 
 
