@@ -19,11 +19,11 @@ F_MAX, so that the delivered wrench keeps the demanded direction; the commands a
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
-from fmu_common.validate import nonnegative, positive
+from fmu_common.validate import ParameterError, finite, nonnegative, positive
 from plant6_fmu.core import BLUEROV2_HEAVY, Vehicle6Parameters
 from t200_fmu.core import F_MAX, command_for, configuration
 
@@ -32,33 +32,69 @@ SURGE, HEAVE, YAW = 0, 2, 5
 
 
 @dataclass(frozen=True)
-class AttitudeHold:
-    """The roll and pitch PD: natural frequency [rad/s] and damping ratio."""
+class AllocationParameters:
+    """The attitude hold (natural frequency [rad/s], damping ratio), the vehicle's roll
+    and pitch inertias it is designed from (the 6-DOF plant's names: I_x, I_y [kg m2],
+    the added inertias K_pdot, M_qdot <= 0 [kg m2]; default the BlueROV2 Heavy's) and
+    the thrusters' allocation weights (larger: less used)."""
 
     omega: float = 8.0
     zeta: float = 1.0
+    I_x: float = BLUEROV2_HEAVY.I_x
+    I_y: float = BLUEROV2_HEAVY.I_y
+    K_pdot: float = BLUEROV2_HEAVY.K_pdot
+    M_qdot: float = BLUEROV2_HEAVY.M_qdot
+    weight_1: float = 1.0
+    weight_2: float = 1.0
+    weight_3: float = 1.0
+    weight_4: float = 1.0
+    weight_5: float = 1.0
+    weight_6: float = 1.0
+    weight_7: float = 1.0
+    weight_8: float = 1.0
 
     def __post_init__(self) -> None:
-        positive("omega", self.omega)
-        nonnegative("zeta", self.zeta)
+        for f in fields(self):  # in field order, which the C twin follows
+            check = nonnegative if f.name == "zeta" else (
+                finite if f.name.endswith("dot") else positive)
+            check(f.name, getattr(self, f.name))
+        for name in ("K_pdot", "M_qdot"):
+            if getattr(self, name) > 0.0:
+                raise ParameterError(f"parameter {name} = {getattr(self, name)} must be "
+                                     "<= 0 (Fossen's sign: added mass and damping oppose)")
 
-    def gains(self, vehicle: Vehicle6Parameters) -> tuple[float, float, float, float]:
-        """(k_phi, d_phi, k_theta, d_theta) from the vehicle's inertias with added mass."""
-        J_phi, J_theta = vehicle.I_x - vehicle.K_pdot, vehicle.I_y - vehicle.M_qdot
+    @classmethod
+    def of(cls, vehicle: Vehicle6Parameters, **values: float) -> AllocationParameters:
+        """The parameters for ``vehicle``'s inertias, with ``values`` (omega, ...)."""
+        return cls(I_x=vehicle.I_x, I_y=vehicle.I_y, K_pdot=vehicle.K_pdot,
+                   M_qdot=vehicle.M_qdot, **values)
+
+    @property
+    def weights(self) -> tuple[float, ...]:
+        return tuple(getattr(self, f"weight_{i}") for i in range(1, 9))
+
+    def gains(self) -> tuple[float, float, float, float]:
+        """(k_phi, d_phi, k_theta, d_theta): k = J omega^2, d = 2 zeta omega J with
+        J_phi = I_x - K_pdot, J_theta = I_y - M_qdot."""
+        J_phi, J_theta = self.I_x - self.K_pdot, self.I_y - self.M_qdot
         w, z = self.omega, self.zeta
         return J_phi * w * w, 2 * z * w * J_phi, J_theta * w * w, 2 * z * w * J_theta
 
 
-class Allocation:
-    """The wrench demand to the eight commands, with the thrusters' ``weights``."""
+def commands_for(thrusts) -> list[float]:
+    """The normalised commands whose steady thrusts are ``thrusts`` (eq. (18) inverted)."""
+    return [command_for(float(f)) for f in thrusts]
 
-    def __init__(self, vehicle: Vehicle6Parameters = BLUEROV2_HEAVY,
-                 hold: AttitudeHold | None = None, weights=(1.0,) * 8):
-        self.hold = hold or AttitudeHold()
-        self.k_phi, self.d_phi, self.k_theta, self.d_theta = self.hold.gains(vehicle)
-        w = np.array([positive(f"weight {i + 1}", v) for i, v in enumerate(weights)])
+
+class Allocation:
+    """The wrench demand to the eight commands (f = B+ tau_d, B+ the weighted
+    pseudo-inverse)."""
+
+    def __init__(self, params: AllocationParameters | None = None):
+        self.p = params or AllocationParameters()
+        self.k_phi, self.d_phi, self.k_theta, self.d_theta = self.p.gains()
         B = configuration()
-        W_inv = np.diag(1.0 / w)
+        W_inv = np.diag([1.0 / w for w in self.p.weights])
         self.B = B
         self.B_plus = W_inv @ B.T @ np.linalg.inv(B @ W_inv @ B.T)
 
@@ -68,15 +104,23 @@ class Allocation:
         return np.array([tau_u, 0.0, tau_w, -self.k_phi * phi - self.d_phi * p,
                          -self.k_theta * theta - self.d_theta * q, tau_r])
 
-    def thrusts(self, demand: np.ndarray) -> np.ndarray:
-        """The eight thrusts for ``demand``, scaled as a whole to within +-F_MAX."""
+    def allocate(self, demand: np.ndarray) -> tuple[np.ndarray, float]:
+        """The eight thrusts for ``demand``, scaled as a whole to within +-F_MAX, and the
+        scale (the share of the demand delivered: 1 unless a thrust saturates)."""
         f = self.B_plus @ demand
-        largest = np.abs(f).max()
-        return f * (F_MAX / largest) if largest > F_MAX else f
+        largest = float(np.abs(f).max())
+        if largest > F_MAX:
+            share = F_MAX / largest
+            return f * share, share
+        return f, 1.0
+
+    def thrusts(self, demand: np.ndarray) -> np.ndarray:
+        """The eight thrusts for ``demand`` (:meth:`allocate`)."""
+        return self.allocate(demand)[0]
 
     def commands(self, demand: np.ndarray) -> list[float]:
         """The eight normalised commands for ``demand``."""
-        return [command_for(float(f)) for f in self.thrusts(demand)]
+        return commands_for(self.thrusts(demand))
 
     def limits(self) -> dict[str, float]:
         """The largest surge force, yaw moment and heave force the allocation delivers

@@ -20,6 +20,7 @@ body wrench of the eight thrusts is tau = B f, B = [d_i; r_i x d_i] (Fossen 2021
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -41,12 +42,23 @@ def thrust(V: float) -> float:
 
 
 def _peak() -> float:
-    """The command where eq. (18) peaks: the root of F'(V) in (0, 1]."""
+    """The command where eq. (18) peaks: the root of F'(V) in [0.5, 1], by bisection to
+    the last bit (F' > 0 at 0.5, < 0 at 1; the C twins repeat these operations)."""
     a9, a7, a5, a3, a1 = CURVE
-    # F'(V) as a polynomial in V^2: 9 a9 x^4 + 7 a7 x^3 + 5 a5 x^2 + 3 a3 x + a1
-    roots = np.roots([9 * a9, 7 * a7, 5 * a5, 3 * a3, a1])
-    x = min(r.real for r in roots if abs(r.imag) < 1e-12 and 0.0 < r.real <= 1.0)
-    return math.sqrt(x)
+
+    def slope(V: float) -> float:  # F'(V) = 9 a9 V^8 + 7 a7 V^6 + 5 a5 V^4 + 3 a3 V^2 + a1
+        x = V * V
+        return a1 + x * (3 * a3 + x * (5 * a5 + x * (7 * a7 + x * 9 * a9)))
+
+    low, high = 0.5, 1.0
+    while True:
+        middle = 0.5 * (low + high)
+        if middle in (low, high):
+            return low
+        if slope(middle) > 0.0:
+            low = middle
+        else:
+            high = middle
 
 
 V_PEAK = _peak()
@@ -96,6 +108,16 @@ def configuration() -> np.ndarray:
     """B (6 x 8): the body wrench (X, Y, Z, K, M, N) of unit thrusts."""
     r, d = geometry()
     return np.vstack((d.T, np.cross(r, d).T))
+
+
+@dataclass(frozen=True)
+class T200Parameters:
+    """The thrusters' integration: the largest RK4 sub-step of K(s) [s]."""
+
+    h_max: float = 0.001
+
+    def __post_init__(self) -> None:
+        positive("h_max", self.h_max)
 
 
 class Motors:

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 from scipy import signal
 
-from allocation_fmu.core import Allocation, AttitudeHold
+from allocation_fmu.core import Allocation, AllocationParameters
 from plant6_fmu.core import BLUEROV2_HEAVY
 from t200_fmu.core import (
     F_MAX,
@@ -91,7 +91,8 @@ def test_the_allocation_gives_the_wrench_within_the_limits_and_its_direction_bey
 
 
 def test_the_attitude_hold_and_the_limits_follow_from_the_vehicle():
-    k_phi, d_phi, k_theta, d_theta = AttitudeHold(omega=8.0, zeta=1.0).gains(BLUEROV2_HEAVY)
+    k_phi, d_phi, k_theta, d_theta = AllocationParameters.of(BLUEROV2_HEAVY, omega=8.0,
+                                                                   zeta=1.0).gains()
     assert k_phi == pytest.approx((0.26 + 0.189) * 64.0)
     assert d_phi == pytest.approx(2.0 * 8.0 * (0.26 + 0.189))
     assert k_theta == pytest.approx((0.23 + 0.135) * 64.0)

@@ -77,6 +77,10 @@ FMUS = (
     # real vehicles (docs/vehicles.md)
     FmuSpec("AUVPlant6", ROOT / "plant6_fmu" / "slave_auvplant6.py",
             (ROOT / "plant6_fmu", COMMON)),
+    FmuSpec("T200Thrusters", ROOT / "t200_fmu" / "slave_t200thrusters.py",
+            (ROOT / "t200_fmu", COMMON)),
+    FmuSpec("ThrustAllocation", ROOT / "allocation_fmu" / "slave_thrustallocation.py",
+            (ROOT / "allocation_fmu", ROOT / "t200_fmu", ROOT / "plant6_fmu", COMMON)),
 )
 
 
@@ -93,7 +97,9 @@ C_FMUS = {"AUVPlantC": ROOT / "plant_fmu" / "c",
           "OceanCurrentC": ROOT / "current_fmu" / "c",
           "NavigationFilterC": ROOT / "navigation_fmu" / "c",
           # real vehicles (docs/vehicles.md)
-          "AUVPlant6C": ROOT / "plant6_fmu" / "c"}
+          "AUVPlant6C": ROOT / "plant6_fmu" / "c",
+          "T200ThrustersC": ROOT / "t200_fmu" / "c",
+          "ThrustAllocationC": ROOT / "allocation_fmu" / "c"}
 #: the FMI 3.0 edition of each (auv_fmi.packaging.fmi3_edition): identifier -> the FMI 2.0 one,
 #: whose folder C_FMUS gives for both
 FMI3_EDITIONS = {f"{name}3": name for name in C_FMUS}
@@ -103,6 +109,7 @@ C_FMUS |= {edition: C_FMUS[name] for edition, name in FMI3_EDITIONS.items()}
 #: there, as the sources of the FMU).
 C_SHARED = (ROOT / "plant_fmu" / "c" / "sources" / "auvplant_model.h",
             ROOT / "thruster_fmu" / "c" / "sources" / "thrusters_model.h",
+            ROOT / "t200_fmu" / "c" / "sources" / "t200_model.h", COMMON / "linalg.h",
             COMMON / "fmi2_unsupported.h", COMMON / "fmi3_unsupported.h",
             COMMON / "fmi2_cosim.h", COMMON / "fmi3_cosim.h", COMMON / "pyrepr.h",
             COMMON / "noise.h",

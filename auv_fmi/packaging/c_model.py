@@ -90,6 +90,18 @@ MODELS = {
         "auvplant6_variables.h", ("auvplant6.c",),
         "6-DOF underwater vehicle (Fossen's vectorial model), a body wrench in, in C (same "
         "as AUVPlant6)", "plant6_fmu.core:Vehicle6Parameters"),
+    "T200ThrustersC": CModel(
+        "T200ThrustersC", "t200_fmu.slave_t200thrusters:T200Thrusters",
+        ROOT / "t200_fmu" / "c", "t200thrusters_variables.h", ("t200thrusters.c",),
+        "Eight Blue Robotics T200 thrusters of the BlueROV2 Heavy: thrust curve, motor "
+        "dynamics, body wrench, in C (same as T200Thrusters)", "t200_fmu.core:T200Parameters"),
+    "ThrustAllocationC": CModel(
+        "ThrustAllocationC", "allocation_fmu.slave_thrustallocation:ThrustAllocation",
+        ROOT / "allocation_fmu" / "c", "thrustallocation_variables.h",
+        ("thrustallocation.c",),
+        "Thrust allocation with roll and pitch hold for the BlueROV2 Heavy's eight T200 "
+        "thrusters, in C (same as ThrustAllocation)",
+        "allocation_fmu.core:AllocationParameters"),
 }
 
 

@@ -10,6 +10,7 @@
 #include "fmi2Functions.h"
 #include "auvplant6_variables.h"
 #include "checks.h"
+#include "linalg.h"
 
 enum { N_STATE = 12 };
 /* the state's variables (plant6_fmu.core.STATE_NAMES), their initial values */
@@ -32,40 +33,6 @@ static void model_reset(Data *d)
 {
     memset(d, 0, sizeof(Data));
     memcpy(d->r, STARTS, sizeof(STARTS));
-}
-
-static void cross(const double *a, const double *b, double *out)
-{
-    double c0 = a[1] * b[2] - a[2] * b[1], c1 = a[2] * b[0] - a[0] * b[2],
-           c2 = a[0] * b[1] - a[1] * b[0];
-    out[0] = c0; out[1] = c1; out[2] = c2;
-}
-
-/* the inverse of the 6 x 6 matrix a (positive definite here) by Gauss-Jordan
- * elimination with partial pivoting */
-static void invert6(double a[6][6], double inv[6][6])
-{
-    int i, j, k;
-    for (i = 0; i < 6; i++)
-        for (j = 0; j < 6; j++) inv[i][j] = i == j ? 1.0 : 0.0;
-    for (k = 0; k < 6; k++) {
-        int pivot = k;
-        for (i = k + 1; i < 6; i++)
-            if (fabs(a[i][k]) > fabs(a[pivot][k])) pivot = i;
-        for (j = 0; j < 6; j++) {
-            double t = a[k][j]; a[k][j] = a[pivot][j]; a[pivot][j] = t;
-            t = inv[k][j]; inv[k][j] = inv[pivot][j]; inv[pivot][j] = t;
-        }
-        {
-            double scale = 1.0 / a[k][k];
-            for (j = 0; j < 6; j++) { a[k][j] *= scale; inv[k][j] *= scale; }
-        }
-        for (i = 0; i < 6; i++) {
-            double f = a[i][k];
-            if (i == k || f == 0.0) continue;
-            for (j = 0; j < 6; j++) { a[i][j] -= f * a[k][j]; inv[i][j] -= f * inv[k][j]; }
-        }
-    }
 }
 
 /* Vehicle6Parameters.__post_init__ and Plant6Model's checks, in their order */
@@ -108,21 +75,21 @@ static void derivatives(const Data *d, const double *s, const double *tau, const
     for (i = 0; i < 3; i++) { v1[i] = nu_r[i]; v2[i] = nu_r[3 + i]; }
     /* C_RB(nu_r) nu_r (3.57): m v2 x v1 - m v2 x (r_g x v2);
      *                        m r_g x (v2 x v1) - (I_b v2) x v2 */
-    cross(v2, v1, t1);
-    cross(d->r_g, v2, t2);
-    cross(v2, t2, t3);
+    cross3(v2, v1, t1);
+    cross3(d->r_g, v2, t2);
+    cross3(v2, t2, t3);
     for (i = 0; i < 3; i++) force[i] = m * t1[i] - m * t3[i];
-    cross(d->r_g, t1, t2);
+    cross3(d->r_g, t1, t2);
     for (i = 0; i < 3; i++)
         Iv[i] = d->I_b[i][0] * v2[0] + d->I_b[i][1] * v2[1] + d->I_b[i][2] * v2[2];
-    cross(Iv, v2, t3);
+    cross3(Iv, v2, t3);
     for (i = 0; i < 3; i++) force[3 + i] = m * t2[i] - t3[i];
     /* C_A(nu_r) nu_r (6.43): -a1 x v2; -a1 x v1 - a2 x v2, a1 = A11 v1, a2 = A22 v2 */
     for (i = 0; i < 3; i++) { a1[i] = d->A1[i] * v1[i]; a2[i] = d->A2[i] * v2[i]; }
-    cross(a1, v2, t1);
+    cross3(a1, v2, t1);
     for (i = 0; i < 3; i++) force[i] -= t1[i];
-    cross(a1, v1, t1);
-    cross(a2, v2, t2);
+    cross3(a1, v1, t1);
+    cross3(a2, v2, t2);
     for (i = 0; i < 3; i++) force[3 + i] -= t1[i] + t2[i];
     /* D(nu_r) nu_r: linear and quadratic */
     for (i = 0; i < 6; i++)
@@ -144,7 +111,7 @@ static void derivatives(const Data *d, const double *s, const double *tau, const
         out[6 + i] = acc;
     }
     /* nu' = nu_r' - (omega x R^T v_c, 0) */
-    cross(omega, nu_c, t1);
+    cross3(omega, nu_c, t1);
     for (i = 0; i < 3; i++) out[6 + i] -= t1[i];
     /* eta' = J(eta) nu (2.40) */
     for (i = 0; i < 3; i++) out[i] = R[i][0] * nu[0] + R[i][1] * nu[1] + R[i][2] * nu[2];
