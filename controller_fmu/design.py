@@ -37,6 +37,9 @@ SIGMA_SHARE = {"sigma_u": ("tau_u_max", 0.04), "sigma_v": ("tau_u_max", 0.04),
 DELTA_SHARE = {"delta_bound_u": ("tau_u_max", 0.02), "delta_bound_r": ("tau_r_max", 0.0025),
                "delta_bound_w": ("tau_w_max", 0.01)}
 
+#: The bounds a current widens: the constant world-frame forces of (26).
+CURRENT_BOUNDS = ("sigma_u", "sigma_v")
+
 #: Mass estimates start at 70 % of the nominal mass, within 50 % to 150 % of it.
 MASS_START, MASS_LOW, MASS_HIGH = 0.7, 0.5, 1.5
 
@@ -76,11 +79,24 @@ def derived_values(params: Any) -> dict[str, float]:
     for mass in MASSES:
         values |= {f"{mass}_hat0": MASS_START * p[mass], f"{mass}_min": MASS_LOW * p[mass],
                    f"{mass}_max": MASS_HIGH * p[mass]}
+    drag = current_drag(p)
     for name, (limit, share) in SIGMA_SHARE.items():
         centre = p["W"] if name == "W" else 0.0
-        values |= {f"{name}_min": centre - share * p[limit],
-                   f"{name}_max": centre + share * p[limit]}
+        bound = share * p[limit] + (drag if name in CURRENT_BOUNDS else 0.0)
+        values |= {f"{name}_min": centre - bound, f"{name}_max": centre + bound}
     values["W_hat0"] = p["W"]
     values |= {f"Gamma0_{n}": g for n, g in GAMMA0.items()}
     values["Gamma0_m_r"] = GAMMA0_M_R_PER_LENGTH2 * p["m_r"] / p["m_u"]
     return values
+
+
+def current_drag(p: dict[str, float]) -> float:
+    """What a current of speed c = ``current_max`` adds to the constant world-frame forces
+    sigma_u, sigma_v: the model (3) damps the velocity over ground, the water the velocity
+    relative to it. Its drag change d(U + c)(U + c) - d(U) U, taken at a vehicle moving
+    at U = c over ground, k c + 3 k_q c^2, in surge or in sway, whichever is larger (sway
+    for the vehicles here). It is neither constant nor world-fixed (it turns with the
+    heading), so the bound lets the adaptation and the robust term (43) carry it; 0 for
+    c = 0: the paper's bounds, to the bit."""
+    c = p["current_max"]
+    return max(p["k_u"] * c + 3.0 * p["k_uu"] * c * c, p["k_v"] * c + 3.0 * p["k_vv"] * c * c)

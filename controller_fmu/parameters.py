@@ -26,7 +26,7 @@ _ZERO_ALLOWED = {"mu", "kappa", "alpha_u_min", "k_u", "k_uu", "k_v", "k_vv", "k_
                  "k_w", "k_ww", "x_eb_scale", "speed_scale", "los_distance_min",
                  "alos_gain", "crab_filter_share", "munk_share", "thrust_lag", "input_delay",
                  "position_noise", "depth_noise", "heading_noise", "yaw_rate_noise",
-                 "velocity_noise", "sideslip_rate_share", *DERIVED}
+                 "velocity_noise", "sideslip_rate_share", "current_max", *DERIVED}
 
 
 def value_check(name: str):
@@ -138,6 +138,8 @@ class ARCParameters:
     tau_u_max: float = 500.0  # N
     tau_r_max: float = 200.0  # N m
     tau_w_max: float = 500.0  # N
+    # -- the ocean current it must hold (controller_fmu.design.current_drag); 0: none --
+    current_max: float = 0.0  # m/s
     # -- switches --
     adaptation: bool = True
     robust: bool = True
@@ -278,6 +280,8 @@ DESCRIPTIONS = {
     "tau_u_max": "surge thrust limit [N]",
     "tau_r_max": "yaw moment limit [N m]",
     "tau_w_max": "heave thrust limit [N]",
+    "current_max": "the largest ocean current it must hold: widens the derived bounds of "
+                   "sigma_u, sigma_v by its drag; 0: none [m/s]",
     "adaptation": "run the RLS adaptation (false freezes theta_hat)",
     "robust": "use the robust term tau_is2",
     "cross_track": "add the line-of-sight cross-track term (false: the paper as printed)",

@@ -34,7 +34,7 @@ def test_the_c_fmu_has_the_variables_of_the_python_fmu(fmu_dir, python, native):
     units and descriptions, and the default experiment."""
     expected, got = interface(fmu_dir / f"{python}.fmu"), interface(fmu_dir / f"{native}.fmu")
     assert got == expected
-    assert len(got[0]) == (155 if python == "ARCController" else 18)
+    assert len(got[0]) == (156 if python == "ARCController" else 18)
 
 
 def test_the_c_fmus_need_no_python_and_ship_their_sources(fmu_dir, tmp_path):

@@ -68,6 +68,22 @@ def test_gains_scale_with_the_loop_mass_and_bounds_with_the_thrust_limits():
     assert heavy.Gamma0_m_r == pytest.approx(base.Gamma0_m_r * (160 / 430) / (80 / 215))
 
 
+def test_a_current_widens_only_the_world_frame_force_bounds_by_its_drag():
+    """current_max = c adds k c + 3 k_q c^2 of sway (the larger here: 100 x 0.2 + 3 x 200
+    x 0.04 = 44 N) to sigma_u and sigma_v; nothing else moves, and c = 0 is today's."""
+    base, held = derive(ARCParameters()), derive(ARCParameters(current_max=0.2))
+    assert base == derive(ARCParameters(current_max=0.0))
+    assert held.sigma_u_max == pytest.approx(base.sigma_u_max + 44.0)
+    assert held.sigma_v_min == pytest.approx(base.sigma_v_min - 44.0)
+    changed = {k for k, v in asdict(held).items() if v != asdict(base)[k]}
+    assert changed == {"current_max", "sigma_u_min", "sigma_u_max", "sigma_v_min",
+                       "sigma_v_max"}
+    surge_heavy = derive(ARCParameters(current_max=0.2, k_uu=1000.0))  # surge the larger
+    assert surge_heavy.sigma_u_max == pytest.approx(base.sigma_u_max + 70 * 0.2 + 120.0)
+    explicit = derive(ARCParameters(current_max=0.2, sigma_u_min=-5.0, sigma_u_max=5.0))
+    assert (explicit.sigma_u_min, explicit.sigma_u_max) == (-5.0, 5.0)  # a value wins
+
+
 def test_an_explicit_value_wins_and_the_rest_is_still_derived():
     p = derive(ARCParameters(k_rs1=100.0, m_u_min=200.0, m_u_max=400.0, m_u_hat0=250.0,
                              sigma_v_min=-3.0, sigma_v_max=0.0))

@@ -47,6 +47,8 @@ CASES = {
                         vehicle="heavy_surge"),
     "adaptation_off": Case("adaptation off", {"controller.adaptation": False}),
     "bluerov2": Case("BlueROV2", vehicle="bluerov2"),
+    "current_max": Case("bounds widened for a 0.2 m/s current",
+                        {"controller.current_max": 0.2}),
 }
 
 

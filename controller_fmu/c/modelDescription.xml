@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="ARCControllerC" guid="{b4fe33d3-f776-54cc-9f33-b46f25c43293}" generationTool="C against the FMI 2.0 headers (interface: auv_fmi.packaging.c_model)" variableNamingConvention="structured" description="ARC + backstepping trajectory tracking for an underactuated 4-DOF AUV, in C (same controller, ports and parameters as ARCController)" author="auv-fmi">
+<fmiModelDescription fmiVersion="2.0" modelName="ARCControllerC" guid="{be619b1e-b1bb-5eec-bbd1-ff3b67c406e3}" generationTool="C against the FMI 2.0 headers (interface: auv_fmi.packaging.c_model)" variableNamingConvention="structured" description="ARC + backstepping trajectory tracking for an underactuated 4-DOF AUV, in C (same controller, ports and parameters as ARCController)" author="auv-fmi">
   <CoSimulation canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="ARCControllerC" canNotUseMemoryManagementFunctions="true">
     <SourceFiles>
       <File name="arccontroller.c"/>
@@ -286,271 +286,273 @@
     <ScalarVariable name="tau_w_max" valueReference="67" description="heave thrust limit [N]" causality="parameter" variability="fixed">
       <Real start="500" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="adaptation" valueReference="68" description="run the RLS adaptation (false freezes theta_hat)" causality="parameter" variability="fixed">
+    <ScalarVariable name="current_max" valueReference="68" description="the largest ocean current it must hold: widens the derived bounds of sigma_u, sigma_v by its drag; 0: none [m/s]" causality="parameter" variability="fixed">
+      <Real start="0" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="adaptation" valueReference="69" description="run the RLS adaptation (false freezes theta_hat)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="robust" valueReference="69" description="use the robust term tau_is2" causality="parameter" variability="fixed">
+    <ScalarVariable name="robust" valueReference="70" description="use the robust term tau_is2" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="cross_track" valueReference="70" description="add the line-of-sight cross-track term (false: the paper as printed)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cross_track" valueReference="71" description="add the line-of-sight cross-track term (false: the paper as printed)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="crab_compensation" valueReference="71" description="steer the heading with the crab angle compensated (false: the paper's course law through r)" causality="parameter" variability="fixed">
+    <ScalarVariable name="crab_compensation" valueReference="72" description="steer the heading with the crab angle compensated (false: the paper's course law through r)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="m_u_hat0" valueReference="72" description="initial estimate of m_u [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_u_hat0" valueReference="73" description="initial estimate of m_u [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="m_u_min" valueReference="73" description="lower bound of m_u [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_u_min" valueReference="74" description="lower bound of m_u [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="m_u_max" valueReference="74" description="upper bound of m_u [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_u_max" valueReference="75" description="upper bound of m_u [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="Gamma0_m_u" valueReference="75" description="initial RLS covariance entry for m_u [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="Gamma0_m_u" valueReference="76" description="initial RLS covariance entry for m_u [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="m_v_hat0" valueReference="76" description="initial estimate of m_v [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_v_hat0" valueReference="77" description="initial estimate of m_v [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="m_v_min" valueReference="77" description="lower bound of m_v [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_v_min" valueReference="78" description="lower bound of m_v [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="m_v_max" valueReference="78" description="upper bound of m_v [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_v_max" valueReference="79" description="upper bound of m_v [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="Gamma0_m_v" valueReference="79" description="initial RLS covariance entry for m_v [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="Gamma0_m_v" valueReference="80" description="initial RLS covariance entry for m_v [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="m_r_hat0" valueReference="80" description="initial estimate of m_r [kg m2]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_r_hat0" valueReference="81" description="initial estimate of m_r [kg m2]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="m_r_min" valueReference="81" description="lower bound of m_r [kg m2]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_r_min" valueReference="82" description="lower bound of m_r [kg m2]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="m_r_max" valueReference="82" description="upper bound of m_r [kg m2]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_r_max" valueReference="83" description="upper bound of m_r [kg m2]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="Gamma0_m_r" valueReference="83" description="initial RLS covariance entry for m_r [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="Gamma0_m_r" valueReference="84" description="initial RLS covariance entry for m_r [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="m_w_hat0" valueReference="84" description="initial estimate of m_w [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_w_hat0" valueReference="85" description="initial estimate of m_w [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="m_w_min" valueReference="85" description="lower bound of m_w [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_w_min" valueReference="86" description="lower bound of m_w [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="m_w_max" valueReference="86" description="upper bound of m_w [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_w_max" valueReference="87" description="upper bound of m_w [kg]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="Gamma0_m_w" valueReference="87" description="initial RLS covariance entry for m_w [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="Gamma0_m_w" valueReference="88" description="initial RLS covariance entry for m_w [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="W_hat0" valueReference="88" description="initial estimate of W [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="W_hat0" valueReference="89" description="initial estimate of W [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="W_min" valueReference="89" description="lower bound of W [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="W_min" valueReference="90" description="lower bound of W [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="W_max" valueReference="90" description="upper bound of W [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="W_max" valueReference="91" description="upper bound of W [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="Gamma0_W" valueReference="91" description="initial RLS covariance entry for W [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="Gamma0_W" valueReference="92" description="initial RLS covariance entry for W [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_u_hat0" valueReference="92" description="initial estimate of sigma_u [N]" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_u_hat0" valueReference="93" description="initial estimate of sigma_u [N]" causality="parameter" variability="fixed">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_u_min" valueReference="93" description="lower bound of sigma_u [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_u_min" valueReference="94" description="lower bound of sigma_u [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_u_max" valueReference="94" description="upper bound of sigma_u [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_u_max" valueReference="95" description="upper bound of sigma_u [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="Gamma0_sigma_u" valueReference="95" description="initial RLS covariance entry for sigma_u [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="Gamma0_sigma_u" valueReference="96" description="initial RLS covariance entry for sigma_u [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_v_hat0" valueReference="96" description="initial estimate of sigma_v [N]" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_v_hat0" valueReference="97" description="initial estimate of sigma_v [N]" causality="parameter" variability="fixed">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_v_min" valueReference="97" description="lower bound of sigma_v [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_v_min" valueReference="98" description="lower bound of sigma_v [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_v_max" valueReference="98" description="upper bound of sigma_v [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_v_max" valueReference="99" description="upper bound of sigma_v [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="Gamma0_sigma_v" valueReference="99" description="initial RLS covariance entry for sigma_v [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="Gamma0_sigma_v" valueReference="100" description="initial RLS covariance entry for sigma_v [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_r_hat0" valueReference="100" description="initial estimate of sigma_r [N m]" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_r_hat0" valueReference="101" description="initial estimate of sigma_r [N m]" causality="parameter" variability="fixed">
       <Real start="0" unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_r_min" valueReference="101" description="lower bound of sigma_r [N m]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_r_min" valueReference="102" description="lower bound of sigma_r [N m]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_r_max" valueReference="102" description="upper bound of sigma_r [N m]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_r_max" valueReference="103" description="upper bound of sigma_r [N m]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="Gamma0_sigma_r" valueReference="103" description="initial RLS covariance entry for sigma_r [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="Gamma0_sigma_r" valueReference="104" description="initial RLS covariance entry for sigma_r [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_w_hat0" valueReference="104" description="initial estimate of sigma_w [N]" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_w_hat0" valueReference="105" description="initial estimate of sigma_w [N]" causality="parameter" variability="fixed">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_w_min" valueReference="105" description="lower bound of sigma_w [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_w_min" valueReference="106" description="lower bound of sigma_w [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_w_max" valueReference="106" description="upper bound of sigma_w [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_w_max" valueReference="107" description="upper bound of sigma_w [N]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="Gamma0_sigma_w" valueReference="107" description="initial RLS covariance entry for sigma_w [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
+    <ScalarVariable name="Gamma0_sigma_w" valueReference="108" description="initial RLS covariance entry for sigma_w [1]; 0: derived from the vehicle" causality="parameter" variability="fixed">
       <Real start="0" unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="x" valueReference="108" description="plant x [m]" causality="input" variability="continuous">
+    <ScalarVariable name="x" valueReference="109" description="plant x [m]" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="y" valueReference="109" description="plant y [m]" causality="input" variability="continuous">
+    <ScalarVariable name="y" valueReference="110" description="plant y [m]" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="z" valueReference="110" description="plant depth, down [m]" causality="input" variability="continuous">
+    <ScalarVariable name="z" valueReference="111" description="plant depth, down [m]" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="psi" valueReference="111" description="plant heading [rad]" causality="input" variability="continuous">
+    <ScalarVariable name="psi" valueReference="112" description="plant heading [rad]" causality="input" variability="continuous">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="u" valueReference="112" description="plant surge velocity [m/s]" causality="input" variability="continuous">
+    <ScalarVariable name="u" valueReference="113" description="plant surge velocity [m/s]" causality="input" variability="continuous">
       <Real start="0" unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="v" valueReference="113" description="plant sway velocity [m/s]" causality="input" variability="continuous">
+    <ScalarVariable name="v" valueReference="114" description="plant sway velocity [m/s]" causality="input" variability="continuous">
       <Real start="0" unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="r" valueReference="114" description="plant yaw rate [rad/s]" causality="input" variability="continuous">
+    <ScalarVariable name="r" valueReference="115" description="plant yaw rate [rad/s]" causality="input" variability="continuous">
       <Real start="0" unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="w" valueReference="115" description="plant heave velocity [m/s]" causality="input" variability="continuous">
+    <ScalarVariable name="w" valueReference="116" description="plant heave velocity [m/s]" causality="input" variability="continuous">
       <Real start="0" unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="x_d" valueReference="116" description="reference x_d [m]" causality="input" variability="continuous">
+    <ScalarVariable name="x_d" valueReference="117" description="reference x_d [m]" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="y_d" valueReference="117" description="reference y_d [m]" causality="input" variability="continuous">
+    <ScalarVariable name="y_d" valueReference="118" description="reference y_d [m]" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="z_d" valueReference="118" description="reference z_d [m]" causality="input" variability="continuous">
+    <ScalarVariable name="z_d" valueReference="119" description="reference z_d [m]" causality="input" variability="continuous">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dx_d" valueReference="119" description="reference dx_d [m/s]" causality="input" variability="continuous">
+    <ScalarVariable name="dx_d" valueReference="120" description="reference dx_d [m/s]" causality="input" variability="continuous">
       <Real start="0" unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="dy_d" valueReference="120" description="reference dy_d [m/s]" causality="input" variability="continuous">
+    <ScalarVariable name="dy_d" valueReference="121" description="reference dy_d [m/s]" causality="input" variability="continuous">
       <Real start="0" unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="dz_d" valueReference="121" description="reference dz_d [m/s]" causality="input" variability="continuous">
+    <ScalarVariable name="dz_d" valueReference="122" description="reference dz_d [m/s]" causality="input" variability="continuous">
       <Real start="0" unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="ddx_d" valueReference="122" description="reference ddx_d [m/s2]" causality="input" variability="continuous">
+    <ScalarVariable name="ddx_d" valueReference="123" description="reference ddx_d [m/s2]" causality="input" variability="continuous">
       <Real start="0" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="ddy_d" valueReference="123" description="reference ddy_d [m/s2]" causality="input" variability="continuous">
+    <ScalarVariable name="ddy_d" valueReference="124" description="reference ddy_d [m/s2]" causality="input" variability="continuous">
       <Real start="0" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="ddz_d" valueReference="124" description="reference ddz_d [m/s2]" causality="input" variability="continuous">
+    <ScalarVariable name="ddz_d" valueReference="125" description="reference ddz_d [m/s2]" causality="input" variability="continuous">
       <Real start="0" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="dddx_d" valueReference="125" description="reference dddx_d [m/s3]" causality="input" variability="continuous">
+    <ScalarVariable name="dddx_d" valueReference="126" description="reference dddx_d [m/s3]" causality="input" variability="continuous">
       <Real start="0" unit="m/s3"/>
     </ScalarVariable>
-    <ScalarVariable name="dddy_d" valueReference="126" description="reference dddy_d [m/s3]" causality="input" variability="continuous">
+    <ScalarVariable name="dddy_d" valueReference="127" description="reference dddy_d [m/s3]" causality="input" variability="continuous">
       <Real start="0" unit="m/s3"/>
     </ScalarVariable>
-    <ScalarVariable name="dddz_d" valueReference="127" description="reference dddz_d [m/s3]" causality="input" variability="continuous">
+    <ScalarVariable name="dddz_d" valueReference="128" description="reference dddz_d [m/s3]" causality="input" variability="continuous">
       <Real start="0" unit="m/s3"/>
     </ScalarVariable>
-    <ScalarVariable name="udot" valueReference="128" description="surge acceleration, used if acceleration_inputs [m/s2]" causality="input" variability="continuous">
+    <ScalarVariable name="udot" valueReference="129" description="surge acceleration, used if acceleration_inputs [m/s2]" causality="input" variability="continuous">
       <Real start="0" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="vdot" valueReference="129" description="sway acceleration, used if acceleration_inputs [m/s2]" causality="input" variability="continuous">
+    <ScalarVariable name="vdot" valueReference="130" description="sway acceleration, used if acceleration_inputs [m/s2]" causality="input" variability="continuous">
       <Real start="0" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="rdot" valueReference="130" description="yaw acceleration, used if acceleration_inputs [rad/s2]" causality="input" variability="continuous">
+    <ScalarVariable name="rdot" valueReference="131" description="yaw acceleration, used if acceleration_inputs [rad/s2]" causality="input" variability="continuous">
       <Real start="0" unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="wdot" valueReference="131" description="heave acceleration, used if acceleration_inputs [m/s2]" causality="input" variability="continuous">
+    <ScalarVariable name="wdot" valueReference="132" description="heave acceleration, used if acceleration_inputs [m/s2]" causality="input" variability="continuous">
       <Real start="0" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="f_u" valueReference="132" description="unmodelled surge force (a navigation filter's), used if force_inputs [N]" causality="input" variability="continuous">
+    <ScalarVariable name="f_u" valueReference="133" description="unmodelled surge force (a navigation filter's), used if force_inputs [N]" causality="input" variability="continuous">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="f_v" valueReference="133" description="unmodelled sway force (a navigation filter's), used if force_inputs [N]" causality="input" variability="continuous">
+    <ScalarVariable name="f_v" valueReference="134" description="unmodelled sway force (a navigation filter's), used if force_inputs [N]" causality="input" variability="continuous">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="f_r" valueReference="134" description="unmodelled yaw moment (a navigation filter's), used if force_inputs [N m]" causality="input" variability="continuous">
+    <ScalarVariable name="f_r" valueReference="135" description="unmodelled yaw moment (a navigation filter's), used if force_inputs [N m]" causality="input" variability="continuous">
       <Real start="0" unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_w" valueReference="135" description="unmodelled heave force (a navigation filter's), used if force_inputs [N]" causality="input" variability="continuous">
+    <ScalarVariable name="f_w" valueReference="136" description="unmodelled heave force (a navigation filter's), used if force_inputs [N]" causality="input" variability="continuous">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_u" valueReference="136" description="surge thrust, after the limit [N]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="tau_u" valueReference="137" description="surge thrust, after the limit [N]" causality="output" variability="continuous" initial="exact">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_r" valueReference="137" description="yaw moment, after the limit [N m]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="tau_r" valueReference="138" description="yaw moment, after the limit [N m]" causality="output" variability="continuous" initial="exact">
       <Real start="0" unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_w" valueReference="138" description="heave thrust, after the limit [N]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="tau_w" valueReference="139" description="heave thrust, after the limit [N]" causality="output" variability="continuous" initial="exact">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="m_u_hat" valueReference="139" description="estimate of m_u [kg]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="m_u_hat" valueReference="140" description="estimate of m_u [kg]" causality="output" variability="continuous" initial="exact">
       <Real start="150.5" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="m_v_hat" valueReference="140" description="estimate of m_v [kg]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="m_v_hat" valueReference="141" description="estimate of m_v [kg]" causality="output" variability="continuous" initial="exact">
       <Real start="185.5" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="m_r_hat" valueReference="141" description="estimate of m_r [kg m2]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="m_r_hat" valueReference="142" description="estimate of m_r [kg m2]" causality="output" variability="continuous" initial="exact">
       <Real start="56" unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="m_w_hat" valueReference="142" description="estimate of m_w [kg]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="m_w_hat" valueReference="143" description="estimate of m_w [kg]" causality="output" variability="continuous" initial="exact">
       <Real start="185.5" unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="W_hat" valueReference="143" description="estimate of W [N]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="W_hat" valueReference="144" description="estimate of W [N]" causality="output" variability="continuous" initial="exact">
       <Real start="-5" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_u_hat" valueReference="144" description="estimate of sigma_u [N]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="sigma_u_hat" valueReference="145" description="estimate of sigma_u [N]" causality="output" variability="continuous" initial="exact">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_v_hat" valueReference="145" description="estimate of sigma_v [N]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="sigma_v_hat" valueReference="146" description="estimate of sigma_v [N]" causality="output" variability="continuous" initial="exact">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_r_hat" valueReference="146" description="estimate of sigma_r [N m]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="sigma_r_hat" valueReference="147" description="estimate of sigma_r [N m]" causality="output" variability="continuous" initial="exact">
       <Real start="0" unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_w_hat" valueReference="147" description="estimate of sigma_w [N]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="sigma_w_hat" valueReference="148" description="estimate of sigma_w [N]" causality="output" variability="continuous" initial="exact">
       <Real start="0" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="stage" valueReference="148" description="soft-switch weight: 1 approaching, 0 tracking [1]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="stage" valueReference="149" description="soft-switch weight: 1 approaching, 0 tracking [1]" causality="output" variability="continuous" initial="exact">
       <Real start="1" unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="rho_e" valueReference="149" description="distance error rho_e, blended eqs (5), (8) [m]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="rho_e" valueReference="150" description="distance error rho_e, blended eqs (5), (8) [m]" causality="output" variability="continuous" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma_e" valueReference="150" description="course error gamma_e, blended eqs (6), (9) [rad]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="gamma_e" valueReference="151" description="course error gamma_e, blended eqs (6), (9) [rad]" causality="output" variability="continuous" initial="exact">
       <Real start="0" unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="z_e" valueReference="151" description="depth error z_e, eq (7) [m]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="z_e" valueReference="152" description="depth error z_e, eq (7) [m]" causality="output" variability="continuous" initial="exact">
       <Real start="0" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="e_u" valueReference="152" description="surge speed error, eq (10) [m/s]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="e_u" valueReference="153" description="surge speed error, eq (10) [m/s]" causality="output" variability="continuous" initial="exact">
       <Real start="0" unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="e_r" valueReference="153" description="yaw-rate error, eq (11) [rad/s]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="e_r" valueReference="154" description="yaw-rate error, eq (11) [rad/s]" causality="output" variability="continuous" initial="exact">
       <Real start="0" unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="e_w" valueReference="154" description="heave speed error, eq (12) [m/s]" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="e_w" valueReference="155" description="heave speed error, eq (12) [m/s]" causality="output" variability="continuous" initial="exact">
       <Real start="0" unit="m/s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="137"/>
       <Unknown index="138"/>
       <Unknown index="139"/>
       <Unknown index="140"/>
@@ -569,6 +571,7 @@
       <Unknown index="153"/>
       <Unknown index="154"/>
       <Unknown index="155"/>
+      <Unknown index="156"/>
     </Outputs>
   </ModelStructure>
 </fmiModelDescription>

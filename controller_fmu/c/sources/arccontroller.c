@@ -50,6 +50,10 @@ static int pending(const double *p, unsigned char *names)
 static void derived_values(const double *p, double *v)
 {
     static const int MASSES[4] = {V_m_u, V_m_v, V_m_r, V_m_w};
+    const double c = p[V_current_max];
+    const double surge = p[V_k_u] * c + 3.0 * p[V_k_uu] * c * c;
+    const double sway = p[V_k_v] * c + 3.0 * p[V_k_vv] * c * c;
+    const double drag = surge > sway ? surge : sway; /* Python's max(surge, sway) */
     int i;
     /* PER_MASS: speed-loop gains per unit of the loop's mass */
     v[V_k_us1] = (632.0 / 215.0) * p[V_m_u];
@@ -72,10 +76,11 @@ static void derived_values(const double *p, double *v)
         v[HIGH[i]] = 1.5 * p[MASSES[i]];
     }
     /* SIGMA_SHARE */
-    v[V_sigma_u_min] = 0.0 - 0.04 * p[V_tau_u_max];
-    v[V_sigma_u_max] = 0.0 + 0.04 * p[V_tau_u_max];
-    v[V_sigma_v_min] = 0.0 - 0.04 * p[V_tau_u_max];
-    v[V_sigma_v_max] = 0.0 + 0.04 * p[V_tau_u_max];
+    /* design.current_drag widens sigma_u, sigma_v (CURRENT_BOUNDS) */
+    v[V_sigma_u_min] = 0.0 - (0.04 * p[V_tau_u_max] + drag);
+    v[V_sigma_u_max] = 0.0 + (0.04 * p[V_tau_u_max] + drag);
+    v[V_sigma_v_min] = 0.0 - (0.04 * p[V_tau_u_max] + drag);
+    v[V_sigma_v_max] = 0.0 + (0.04 * p[V_tau_u_max] + drag);
     v[V_sigma_r_min] = 0.0 - 0.025 * p[V_tau_r_max];
     v[V_sigma_r_max] = 0.0 + 0.025 * p[V_tau_r_max];
     v[V_sigma_w_min] = 0.0 - 0.02 * p[V_tau_w_max];

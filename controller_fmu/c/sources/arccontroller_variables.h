@@ -5,7 +5,7 @@
 #define ARCCONTROLLERC_VARIABLES_H
 
 #define MODEL_NAME "ARCControllerC"
-#define MODEL_GUID "{b4fe33d3-f776-54cc-9f33-b46f25c43293}"
+#define MODEL_GUID "{be619b1e-b1bb-5eec-bbd1-ff3b67c406e3}"
 
 enum {
     V_k_rho,
@@ -76,6 +76,7 @@ enum {
     V_tau_u_max,
     V_tau_r_max,
     V_tau_w_max,
+    V_current_max,
     V_adaptation,
     V_robust,
     V_cross_track,
@@ -237,6 +238,7 @@ static const char *const NAMES[N_VARIABLES] = {
     "tau_u_max",
     "tau_r_max",
     "tau_w_max",
+    "current_max",
     "adaptation",
     "robust",
     "cross_track",
@@ -396,6 +398,7 @@ static const double STARTS[N_VARIABLES] = {
     500.0, /* tau_u_max */
     200.0, /* tau_r_max */
     500.0, /* tau_w_max */
+    0.0, /* current_max */
     1.0, /* adaptation */
     1.0, /* robust */
     1.0, /* cross_track */
@@ -554,6 +557,7 @@ static const unsigned char IS_BOOLEAN[N_VARIABLES] = {
     0, /* tau_u_max */
     0, /* tau_r_max */
     0, /* tau_w_max */
+    0, /* current_max */
     1, /* adaptation */
     1, /* robust */
     1, /* cross_track */
@@ -716,6 +720,7 @@ static const unsigned char CHECK[N_VARIABLES] = {
     CHECK_POSITIVE, /* tau_u_max */
     CHECK_POSITIVE, /* tau_r_max */
     CHECK_POSITIVE, /* tau_w_max */
+    CHECK_NONNEGATIVE, /* current_max */
     CHECK_NONE, /* adaptation */
     CHECK_NONE, /* robust */
     CHECK_NONE, /* cross_track */
@@ -875,6 +880,7 @@ static const unsigned char DERIVABLE[N_VARIABLES] = {
     0, /* tau_u_max */
     0, /* tau_r_max */
     0, /* tau_w_max */
+    0, /* current_max */
     0, /* adaptation */
     0, /* robust */
     0, /* cross_track */
