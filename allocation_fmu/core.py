@@ -29,6 +29,13 @@ from t200_fmu.core import F_MAX, command_for, configuration
 
 #: the controller's axes in the wrench (X, Y, Z, K, M, N)
 SURGE, HEAVE, YAW = 0, 2, 5
+#: Allocation.limits: the vectored thrusters' share given to surge (the rest: yaw), and
+#: the roll and pitch error whose hold moments are kept in reserve [rad] (5 deg). 0.9:
+#: the paper's 0.5 m/s into a 0.2 m/s current is 0.7 m/s through the water, whose drag
+#: on the BlueROV2 Heavy (13.7 u + 141 u^2 = 78.7 N) is 0.91 of its 86.6 N of surge;
+#: 0.8 to 0.96 measured in docs/vehicles.md
+SURGE_SHARE = 0.9
+ATTITUDE_MARGIN = 0.0873
 
 
 @dataclass(frozen=True)
@@ -122,10 +129,36 @@ class Allocation:
         """The eight normalised commands for ``demand``."""
         return commands_for(self.thrusts(demand))
 
-    def limits(self) -> dict[str, float]:
-        """The largest surge force, yaw moment and heave force the allocation delivers
-        alone: what the controller is told (tau_u_max, tau_r_max, tau_w_max)."""
+    def axis_limits(self) -> dict[str, float]:
+        """The largest surge force, yaw moment and heave force the allocation delivers,
+        each alone (tau_u_max, tau_r_max, tau_w_max)."""
         unit = np.eye(6)
         return {name: float(F_MAX / np.abs(self.B_plus @ unit[axis]).max())
                 for name, axis in (("tau_u_max", SURGE), ("tau_r_max", YAW),
                                    ("tau_w_max", HEAVE))}
+
+    def limits(self, surge_share: float = SURGE_SHARE,
+               attitude: float = ATTITUDE_MARGIN) -> dict[str, float]:
+        """What the controller is told: limits it can demand all at once. Surge and yaw
+        share the four vectored thrusters, so the limits of :meth:`axis_limits` cannot be
+        had together: a demand at both saturates, and the scaling that keeps the
+        direction takes from every axis (a limit cycle through the yaw loop,
+        docs/vehicles.md). Here surge gets ``surge_share`` of its limit and yaw the rest
+        of its own (the vectored thrusters carry only these two); the vertical thrusters
+        carry the pitch moment of the surge force (the vectored ones sit below the
+        origin), the hold's moments at an ``attitude`` error [rad] of roll and pitch, and
+        heave gets what is left of them. No corner of the box saturates a thruster."""
+        if not 0.0 < surge_share < 1.0:
+            raise ValueError(f"surge_share = {surge_share} must be between 0 and 1")
+        alone = self.axis_limits()
+        box = np.zeros(6)
+        box[SURGE] = surge_share * alone["tau_u_max"]
+        box[YAW] = (1.0 - surge_share) * alone["tau_r_max"]
+        box[3], box[4] = self.k_phi * attitude, self.k_theta * attitude
+        used = np.abs(self.B_plus) @ box  # each thruster's largest thrust without heave
+        heave = np.abs(self.B_plus[:, HEAVE])
+        if used.max() > F_MAX * (1.0 + 1e-12):
+            raise ValueError(f"attitude = {attitude} rad leaves no thrust for heave")
+        share = min((F_MAX - u) / c for u, c in zip(used, heave) if c > 1e-12)
+        return {"tau_u_max": float(box[SURGE]), "tau_r_max": float(box[YAW]),
+                "tau_w_max": float(share)}

@@ -136,6 +136,38 @@ BLUEROV2_HEAVY = Vehicle6Parameters(
     X_uu=-141.0, Y_vv=-217.0, Z_ww=-190.0, K_pp=-1.19, M_qq=-0.47, N_rr=-1.5)
 
 
+def _remus100() -> Vehicle6Parameters:
+    """The REMUS 100 of T. Prestero, "Verification of a Six-Degree of Freedom Simulation
+    Model for the REMUS Autonomous Underwater Vehicle", MSc thesis, MIT/WHOI, 2001, ch. 4
+    (as Fossen 2021 uses it), with the origin at the centre of buoyancy: W = 299 N, B =
+    306 N in sea water (rho = 1030 kg/m3), z_g = 0.0196 m; I_x, I_y, I_z = 0.177, 3.45,
+    3.45 kg m2; added mass X_udot = -0.93 kg, Y_vdot = Z_wdot = -35.5 kg, K_pdot = -0.0704,
+    M_qdot = N_rdot = -4.88 kg m2 (the diagonal; the cross terms Y_rdot, Z_qdot are left
+    out); cross-flow drag X_u|u| = -1.62, Y_v|v| = -1310, Z_w|w| = -131 kg/m, K_p|p| =
+    -1.3e-4, M_q|q| = -188, N_r|r| = -94 kg m2; the body lift Y_uv = Z_uw = -28.6 kg/m and
+    N_ur = M_uq = -2.0 kg m linearised at the paper's 0.5 m/s, as the project's 4-DOF
+    REMUS 100 (auv_fmi.studies.vehicles.REMUS100). Roll and pitch get linear damping of
+    ratio 0.3 and 0.8 at their restoring natural frequencies, as Fossen's Python Vehicle
+    Simulator (vehicles/remus100.py) does: Prestero's tables have none in roll, and his
+    pitch damping comes from the fins."""
+    rho, g, W, B, z_g = 1030.0, 9.81, 299.0, 306.0, 0.0196
+    m, I_x, I_y, K_pdot, M_qdot = W / g, 0.177, 3.45, -0.0704, -4.88
+
+    def damping(zeta: float, inertia: float) -> float:
+        """-2 zeta omega_n J with omega_n = sqrt(z_g W / J): the linear damping [N m s]."""
+        return -2.0 * zeta * math.sqrt(z_g * W / inertia) * inertia
+
+    return Vehicle6Parameters(
+        m=m, volume=B / (rho * g), rho=rho, g=g, z_g=z_g, I_x=I_x, I_y=I_y, I_z=3.45,
+        X_udot=-0.93, Y_vdot=-35.5, Z_wdot=-35.5, K_pdot=K_pdot, M_qdot=M_qdot,
+        N_rdot=-4.88, X_u=0.0, Y_v=-14.3, Z_w=-14.3, K_p=damping(0.3, I_x - K_pdot),
+        M_q=damping(0.8, I_y - M_qdot), N_r=-1.0, X_uu=-1.62, Y_vv=-1310.0, Z_ww=-131.0,
+        K_pp=-1.3e-4, M_qq=-188.0, N_rr=-94.0)
+
+
+REMUS100 = _remus100()
+
+
 def rotation(phi: float, theta: float, psi: float) -> np.ndarray:
     """R(Theta), body to NED (2.18), zyx convention."""
     cf, sf, ct, st, cp, sp = (math.cos(phi), math.sin(phi), math.cos(theta),

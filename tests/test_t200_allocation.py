@@ -99,7 +99,7 @@ def test_the_attitude_hold_and_the_limits_follow_from_the_vehicle():
     assert d_theta == pytest.approx(2.0 * 8.0 * (0.23 + 0.135))
     hold = Allocation().wrench(0.0, 0.0, 0.0, 0.1, 0.0, 0.0, 0.0)
     assert hold[3] == pytest.approx(-0.1 * k_phi)  # a restoring roll moment
-    limits = Allocation().limits()
+    limits = Allocation().axis_limits()
     assert limits["tau_u_max"] == pytest.approx(4 * math.sqrt(0.5) * F_MAX, rel=1e-3)
     assert limits["tau_w_max"] == pytest.approx(4 * F_MAX, rel=1e-3)
     assert limits["tau_r_max"] == pytest.approx(4 * (0.156 + 0.111) * math.sqrt(0.5) * F_MAX,

@@ -102,9 +102,21 @@ def system_file(name: str, controller: str, bindings: dict[str, float | bool], c
     fmus = dict(COMPONENTS, controller=controller)
     if native:
         fmus = {component: NATIVE[fmu] for component, fmu in fmus.items()}
+    return system_text(name, fmus, connections(), ORDER, bindings, comment,
+                       {"controller": CONTROLLER_STEP})
+
+
+def system_text(name: str, fmus: dict[str, str], links: list[tuple[str, str, str, str]],
+                order: tuple[str, ...], bindings: dict[str, float | bool], comment: str,
+                steps: dict[str, float] | None = None,
+                writer: str = "auv_fmi.studies.systems") -> str:
+    """The .ssd text of the system of ``fmus`` (component -> FMU in ../fmus/) joined by
+    ``links`` (start, output, end, input), stepped by STEP under Gauss-Seidel in
+    ``order``, the components of ``steps`` at their own step, with ``bindings`` (a
+    parameter set in the file) and ``comment`` at the top; ``writer`` the module that
+    writes it."""
     lines = ['<?xml version="1.0" encoding="UTF-8"?>', f"<!-- {comment}",
-             "     Written by auv_fmi.studies.systems (python -m auv_fmi.studies.systems); "
-             "do not edit. -->",
+             f"     Written by {writer} (python -m {writer}); do not edit. -->",
              f'<ssd:SystemStructureDescription version="1.0" name="{name}"',
              '    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"',
              '    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"',
@@ -121,7 +133,6 @@ def system_file(name: str, controller: str, bindings: dict[str, float | bool], c
                   "        </ssd:ParameterValues>", "      </ssd:ParameterBinding>",
                   "    </ssd:ParameterBindings>"]
     lines.append("    <ssd:Elements>")
-    links = connections()
     for component, fmu in fmus.items():
         lines.append(f'      <ssd:Component name="{component}" source="../fmus/{fmu}.fmu" '
                      'type="application/x-fmu-sharedlibrary">')
@@ -138,14 +149,15 @@ def system_file(name: str, controller: str, bindings: dict[str, float | bool], c
     lines += ["    </ssd:Elements>", "    <ssd:Connections>"]
     lines += [f'      <ssd:Connection startElement="{s}" startConnector="{o}" '
               f'endElement="{e}" endConnector="{i}"/>' for s, o, e, i in links]
+    own = "" if not steps else ", the controller's own step"
     lines += ["    </ssd:Connections>", "    <ssd:Annotations>",
-              "      <!-- The master's settings: step, Gauss-Seidel order, the controller's "
-              "own step. -->",
+              f"      <!-- The master's settings: step, Gauss-Seidel order{own}. -->",
               '      <ssc:Annotation type="org.auv-fmi.master">',
               f'        <master:CoSimulation xmlns:master="urn:auv-fmi:master" '
-              f'stepSize="{STEP}" order="{" ".join(ORDER)}">',
-              f'          <master:Component name="controller" stepSize="{CONTROLLER_STEP}"/>',
-              "        </master:CoSimulation>", "      </ssc:Annotation>",
+              f'stepSize="{STEP}" order="{" ".join(order)}">']
+    lines += [f'          <master:Component name="{c}" stepSize="{h}"/>'
+              for c, h in (steps or {}).items()]
+    lines += ["        </master:CoSimulation>", "      </ssc:Annotation>",
               "    </ssd:Annotations>", "  </ssd:System>",
               '  <ssd:DefaultExperiment startTime="0" stopTime="300"/>',
               "</ssd:SystemStructureDescription>", ""]
