@@ -32,6 +32,7 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 SYSTEM = ROOT / "systems" / "paper.ssd"
 NATIVE = ROOT / "systems" / "paper_native.ssd"
 REALISTIC_NATIVE = ROOT / "systems" / "realistic_native.ssd"
+BLUEROV2_NATIVE = ROOT / "systems" / "bluerov2_6dof_native.ssd"
 REALISTIC_LOSPID_NATIVE = ROOT / "systems" / "realistic_lospid_native.ssd"
 STEP = 0.01
 #: the realistic loop's Monte Carlo of docs/realism.md (masses, disturbances, seeds)
@@ -292,6 +293,11 @@ def main() -> int:
     for name, measure_wall in realistic.items():
         wall = measure_wall()
         print(f"{name:34s} {wall:9.2f} {1e6 * wall / steps:9.1f}")
+    wall = median_time(master_run("gauss-seidel", args.horizon, BLUEROV2_NATIVE),
+                       args.repeats)
+    print(f"\nthe BlueROV2 Heavy, 6-DOF, through its eight thrusters (6 C FMUs; "
+          f"docs/vehicles.md)\n{'(r) bluerov2_6dof_native.ssd':34s} {wall:9.2f} "
+          f"{1e6 * wall / steps:9.1f}   (target < 1 s for 300 s)")
     if not args.quick:
         wall, lead = monte_carlo()
         print(f"{'(p) Monte Carlo, ARC and LOS + PID':34s} {wall:9.2f}  400 runs of 300 s on 2 "

@@ -70,7 +70,8 @@ def paper_ssd(fmu_dir, tmp_path_factory) -> Path:
     for name in ("paper.ssd", "paper_cplant.ssd", "paper_native.ssd", "paper_native_fmi3.ssd",
                  "bluerov2.ssv",
                  "remus100.ssv", "realistic.ssd", "realistic_lospid.ssd",
-                 "realistic_native.ssd", "realistic_lospid_native.ssd", "paper_lospid.ssd"):
+                 "realistic_native.ssd", "realistic_lospid_native.ssd", "paper_lospid.ssd",
+                 *(path.name for path in (ROOT / "systems").glob("*_6dof*.ssd"))):
         shutil.copy(ROOT / "systems" / name, folder / "systems" / name)
     shutil.copytree(ROOT / "systems" / "paper_native_osp",
                     folder / "systems" / "paper_native_osp")

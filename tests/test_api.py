@@ -104,7 +104,7 @@ def test_variables_lists_every_variable_with_its_value(fmu_dir):
     rows = auv_fmi.variables(fmu_dir / "ARCController.fmu")
     counts = {c: sum(r["causality"] == c for r in rows) for c in ("parameter", "input",
                                                                   "output")}
-    assert counts == {"parameter": 108, "input": 28, "output": 19}
+    assert counts == {"parameter": 109, "input": 28, "output": 19}
     tau = next(r for r in rows if r["name"] == "tau_u_max")
     assert tau["value"] == 500.0 and tau["unit"] == "N" and tau["component"] == "ARCController"
 

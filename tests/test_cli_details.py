@@ -173,7 +173,7 @@ def test_info_lists_variables_and_names_a_missing_file(fmu_dir, tmp_path):
     fmu = str(fmu_dir / "ARCController.fmu")
     done = auv_fmi("info", fmu, cwd=tmp_path)
     assert done.returncode == 0, done.stderr
-    assert done.stdout.startswith("ARCController: 108 parameter, 28 input, 19 output\n")
+    assert done.stdout.startswith("ARCController: 109 parameter, 28 input, 19 output\n")
     row = next(line.split() for line in done.stdout.splitlines()
                if line.split()[:1] == ["tau_u_max"])
     assert row[1:6] == ["Real", "parameter", "fixed", "N", "500.0"]

@@ -274,10 +274,13 @@ def test_every_system_in_systems_runs_in_c_or_says_why_not(paper_ssd, monkeypatc
             assert fast.table.tobytes() == slow.table.tobytes(), ssd.name
             monkeypatch.setattr(hotloop, "ENABLED", True)
         (in_c if qualifies else in_python).add(ssd.name)
+    six_dof = {"bluerov2_6dof", "bluerov2_6dof_lospid", "bluerov2_6dof_wrench",
+               "remus100_6dof"}
     assert in_c == {"paper_native.ssd", "paper_native_fmi3.ssd", "realistic_native.ssd",
-                    "realistic_lospid_native.ssd"}
+                    "realistic_lospid_native.ssd", *(f"{n}_native.ssd" for n in six_dof)}
     assert in_python == {"paper.ssd", "paper_cplant.ssd", "paper_lospid.ssd",
-                         "paper_fmi3.ssd", "realistic.ssd", "realistic_lospid.ssd"}
+                         "paper_fmi3.ssd", "realistic.ssd", "realistic_lospid.ssd",
+                         *(f"{n}.ssd" for n in six_dof)}
 
 
 def test_master_hot_loop_0_in_the_environment_turns_it_off():
