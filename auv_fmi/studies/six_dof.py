@@ -191,8 +191,8 @@ class Row:
 
 
 def measure(system: str, speed: float = 0.0, direction: float = 0.0,
-            stop_time: float = 300.0) -> Row:
-    """Run ``systems/<system>.ssd`` in a constant current of ``speed`` toward
+            stop_time: float = 300.0, folder: Path = ROOT / "systems") -> Row:
+    """Run ``<folder>/<system>.ssd`` in a constant current of ``speed`` toward
     ``direction`` [deg], ARC told it (``current_max`` = speed) where ARC is the
     controller."""
     import math
@@ -203,7 +203,7 @@ def measure(system: str, speed: float = 0.0, direction: float = 0.0,
 
     values = {"current.speed_mean": speed, "current.direction_mean": math.radians(direction),
               "current.speed_max": max(speed, 0.2)}
-    path = ROOT / "systems" / f"{system}.ssd"
+    path = folder / f"{system}.ssd"
     if "lospid" not in system:
         values["controller.current_max"] = speed
     result = auv_fmi.simulate(path, stop_time=stop_time, start_values=values)
