@@ -97,6 +97,17 @@ def _seconds(text: str) -> float:
     return value
 
 
+def _factor(text: str) -> float:
+    """A real-time factor: a finite number >= 0 (0: as fast as it can)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text}: not a number") from None
+    if not (math.isfinite(value) and value >= 0):
+        raise argparse.ArgumentTypeError(f"{text}: must be a finite number >= 0")
+    return value
+
+
 def isolation(parser: argparse.ArgumentParser, call_default: float | None) -> None:
     """--isolate / --no-isolate, --timeout, --call-timeout (master.isolation)."""
     parser.add_argument("--isolate", action=argparse.BooleanOptionalAction, default=True,
@@ -132,6 +143,7 @@ def _run(args: argparse.Namespace) -> int:
     from master.csv_stream import CsvStreamError
     from master.errors import Interrupted, MasterError, SimulationError
     from master.isolation import FmuCrashError
+    from master.pacing import line as pacing_line
 
     out = Path(args.out)
     if args.system is None and args.in_process:
@@ -146,6 +158,9 @@ def _run(args: argparse.Namespace) -> int:
     refused_timeouts = _timeouts_refused("run", args, args.in_process)
     if refused_timeouts is not None:
         return refused_timeouts
+    if args.real_time is not None and args.in_process:
+        return _fail("run", ValueError("--real-time paces the co-simulation master: drop "
+                                       "--in-process"), 2)
     order = args.order.replace(",", " ").split() if args.order else None
     bar = ProgressBar()
     began = time.monotonic()
@@ -162,6 +177,8 @@ def _run(args: argparse.Namespace) -> int:
                            **({"isolate": True, "timeout": args.timeout,
                                "call_timeout": args.call_timeout}
                               if args.isolate and not args.in_process else {}),
+                           **({"real_time": args.real_time}
+                              if args.real_time is not None else {}),
                            results_file=out / "results.csv", keep=True,
                            progress=bar if bar.enabled else None)
     except Interrupted as error:
@@ -205,6 +222,8 @@ def _run(args: argparse.Namespace) -> int:
     print(f"{info['system']}: {how}, "
           f"{info['stop_time'] - info['start_time']:g} s at {info['step']:g} s in "
           f"{wall:.1f} s wall; wrote {out / 'results.csv'}")
+    if "real_time" in info:
+        print(pacing_line(info["real_time"]))
     if "component" in info.get("ended_by", {}):
         ended = info["ended_by"]
         print(f"component {ended['component']} ended the simulation itself at t = "
@@ -645,6 +664,11 @@ def parser() -> argparse.ArgumentParser:
                      help="run the system's components as their Python slaves in this "
                           "process, no FMI (system default: systems/paper.ssd)")
     run.add_argument("--strict", action="store_true", help=STRICT_HELP)
+    run.add_argument("--real-time", nargs="?", const=1.0, type=_factor, metavar="FACTOR",
+                     help="hold the run to the wall clock, FACTOR simulated seconds per "
+                          "second (default 1; 0: as fast as it can, also where the system "
+                          "file asks for real time); run.json gives the factor achieved "
+                          "and the late steps")
     isolation(run, call_default=None)
     run.set_defaults(run=_run)
 

@@ -239,8 +239,10 @@ class HotLoop:
         simulation, s = self.simulation, self.simulation.settings
         run = library().hot_advance
         self._into_ring(recorder)
-        for begin in range(first, last, CHUNK):
-            end = min(last, begin + CHUNK)
+        pacer = simulation.pacer
+        chunk = CHUNK if pacer is None else 1  # paced: back in Python after every step
+        for begin in range(first, last, chunk):
+            end = min(last, begin + chunk)
             times = communication_times(begin, end + self.longest, s.start_time, s.step)
             failed = run(ctypes.byref(self.plan), begin, end, times.ctypes.data,
                          self.rows.ctypes.data, ctypes.byref(self.n_rows),
@@ -252,6 +254,8 @@ class HotLoop:
                 _record(recorder, self.rows[: self.n_rows.value], self.kinds)
             if failed:
                 self._raise(recorder)
+            if pacer is not None:
+                pacer.pace(float(times[end - begin]))
             if simulation.stop_requested:
                 reached = float(times[end - begin])
                 raise Interrupted(f"interrupted at t = {reached:.6g} s, after {end} of "

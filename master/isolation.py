@@ -198,7 +198,7 @@ def _exit_at_once() -> None:
 
 
 def _child(runner, bindings, series, progress, crumb: Crumb, layout: Layout,
-           fd: int) -> None:
+           fd: int, pacer=None) -> None:
     """In the forked child: load, instantiate, run, report on ``fd``; never returns."""
     code = 0
     try:
@@ -218,9 +218,10 @@ def _child(runner, bindings, series, progress, crumb: Crumb, layout: Layout,
                                     runner.record, slaves)
             simulation.use_inputs(series)
             with StopOnInterrupt(simulation):
-                simulation.run(RingRecorder(crumb, layout), progress, bindings)
+                simulation.run(RingRecorder(crumb, layout), progress, bindings, pacer)
             simulation.terminate()
-            message = ("ok", simulation.ending)
+            message = ("ok", (simulation.ending,
+                              None if pacer is None else pacer.summary()))
         except BaseException as error:
             message = ("error", _portable(error))
         data = pickle.dumps(message)
@@ -298,10 +299,13 @@ def _take_rows(crumb: Crumb, recorder, layout: Layout) -> int:
 
 def run_isolated(runner, bindings: dict, recorder, series, progress,
                  timeout: float | None = None, call_timeout: float | None = None,
-                 results_name: str | None = None) -> Ending | None:
+                 results_name: str | None = None, pacer=None
+                 ) -> tuple[Ending | None, dict | None]:
     """One run of ``runner``'s system in a forked child (see the module's docstring);
-    rows go to ``recorder``. Returns how it ended early (an FMU ending the simulation),
-    or None; raises the run's error, or :class:`FmuCrashError`."""
+    rows go to ``recorder``; ``pacer`` (master.pacing) holds the child's steps to the
+    wall clock. Returns how it ended early (an FMU ending the simulation, or None) and
+    the pacer's summary (None without one); raises the run's error, or
+    :class:`FmuCrashError`."""
     for name, value in (("timeout", timeout), ("call timeout", call_timeout)):
         if value is not None and not (math.isfinite(value) and value > 0):
             raise ConfigurationError(f"{name} {value} must be a number of seconds > 0")
@@ -314,7 +318,7 @@ def run_isolated(runner, bindings: dict, recorder, series, progress,
         pid = os.fork()
         if pid == 0:  # the child
             os.close(read_fd)
-            _child(runner, bindings, series, progress, crumb, layout, write_fd)
+            _child(runner, bindings, series, progress, crumb, layout, write_fd, pacer)
         os.close(write_fd)
         with _Interrupts(pid) as interrupts:
             status, killed, data = _watch(pid, crumb, read_fd, recorder, layout, timeout,

@@ -19,6 +19,7 @@ from master.errors import ConfigurationError, SimulationError, SystemFileError
 from master.inputs import InputSeries
 from master.isolation import FmuCrashError, run_isolated
 from master.ordering import check_order, gauss_seidel_order
+from master.pacing import Pacer
 from master.recorder import Recorder, Results
 from master.simulation import (
     Simulation,
@@ -122,8 +123,14 @@ class Runner:
     def run(self, parameters: Mapping[str, object] | None = None,
             results_file: str | Path | None = None, keep: bool = True,
             progress: Progress | None = None, inputs=None, isolate: bool = False,
-            timeout: float | None = None, call_timeout: float | None = None) -> Results:
+            timeout: float | None = None, call_timeout: float | None = None,
+            real_time: float | None = None) -> Results:
         """One co-simulation with ``parameters`` ({"component.variable": value}).
+
+        ``real_time``: hold the run to the wall clock at this real-time factor (1: real
+        time; master.pacing); None: the system file's (its master annotation's
+        ``realTimeFactor``; none: as fast as it can), 0: as fast as it can.
+        ``Results.info["real_time"]`` then gives the factor achieved and the late steps.
 
         ``isolate``: make the FMU calls in a child process (master.isolation), so that an
         FMU that crashes, calls exit() or hangs ends the run with
@@ -140,6 +147,9 @@ class Runner:
         if not isolate and (timeout is not None or call_timeout is not None):
             raise ConfigurationError("a timeout applies to isolated runs only (isolate=True)")
         bindings = self.bind(parameters)
+        factor = self.description.real_time if real_time is None else real_time
+        pacer = Pacer(factor) if factor else None
+        pacing = None
         series = None
         if inputs is not None:
             connected = {c.end for c in self.description.connections}
@@ -155,9 +165,9 @@ class Runner:
                 self.runs += 1
                 self.loads += 1
                 try:
-                    ending = run_isolated(self, bindings, recorder, series, progress,
-                                          timeout, call_timeout,
-                                          str(results_file) if results_file else None)
+                    ending, pacing = run_isolated(
+                        self, bindings, recorder, series, progress, timeout, call_timeout,
+                        str(results_file) if results_file else None, pacer)
                 except FmuCrashError as error:
                     crashed = error
                     raise
@@ -166,9 +176,10 @@ class Runner:
                 simulation.use_inputs(series)
                 self.runs += 1
                 with StopOnInterrupt(simulation):
-                    simulation.run(recorder, progress, bindings)
+                    simulation.run(recorder, progress, bindings, pacer)
                 simulation.terminate()
                 ending = simulation.ending
+                pacing = None if pacer is None else pacer.summary()
         finally:
             recorder.close()
             if crashed is not None:
@@ -177,6 +188,8 @@ class Runner:
         info = self._info(bindings)
         if ending is not None:
             info["ended_by"] = ending.info()
+        if pacing is not None:
+            info["real_time"] = pacing
         return recorder.results(info)
 
     def _info(self, bindings: dict[str, dict[str, object]]) -> dict:
@@ -214,7 +227,7 @@ def simulate(system: str | Path, stop_time: float | None = None, step: float | N
              progress: Progress | None = None, inputs=None,
              component_steps: dict[str, float] | None = None,
              strict: bool = False, isolate: bool = False, timeout: float | None = None,
-             call_timeout: float | None = None) -> Results:
+             call_timeout: float | None = None, real_time: float | None = None) -> Results:
     """Run the SSP system in ``system`` (``.ssd``, ``.ssp``, or one ``.fmu``) once and
     return its results.
 
@@ -228,9 +241,9 @@ def simulate(system: str | Path, stop_time: float | None = None, step: float | N
     ``Results.info`` tells how the run was made (settings, order, parameter values).
     ``strict``: refuse an FMU whose modelDescription.xml breaks a rule of the standard
     (default: run it, with a warning, where that is unambiguous). ``isolate``,
-    ``timeout``, ``call_timeout``: see :meth:`Runner.run`.
+    ``timeout``, ``call_timeout``, ``real_time``: see :meth:`Runner.run`.
     """
     with Runner(system, stop_time, step, start_time, algorithm, parameter_files, record,
                 output_interval, order, component_steps, strict) as runner:
         return runner.run(parameters, results_file, keep, progress, inputs, isolate,
-                          timeout, call_timeout)
+                          timeout, call_timeout, real_time)

@@ -17,6 +17,7 @@ from fmpy import extract
 from master import hotloop
 from master.errors import ConfigurationError, Interrupted, SimulationError, SystemFileError
 from master.inputs import InputSeries
+from master.pacing import Pacer
 from master.recorder import Recorder
 from master.slaves import Slave, ValueBuffer
 from master.system import Endpoint, SystemDescription
@@ -215,6 +216,8 @@ class Simulation:
         self.ending: Ending | None = None
         #: whether the last :meth:`advance` ran in C (master.hotloop)
         self.hot_loop = False
+        #: holds the steps to the wall clock in a real-time run (master.pacing)
+        self.pacer: Pacer | None = None
         self._plan(record)
         self.inputs: InputSeries | None = None
         self._input_buffers: dict[str, list[tuple[ValueBuffer, list[Endpoint]]]] = {}
@@ -393,14 +396,19 @@ class Simulation:
 
     def run(self, recorder: Recorder,
             progress: Callable[[float, float, float], None] | None = None,
-            parameters: dict[str, dict[str, object]] | None = None) -> None:
+            parameters: dict[str, dict[str, object]] | None = None,
+            pacer: Pacer | None = None) -> None:
         """Initialise and advance to the stop time, or until an FMU ends the simulation
-        itself (then :attr:`ending` says which and when)."""
+        itself (then :attr:`ending` says which and when); with ``pacer``, every step held
+        to the wall clock from the end of the initialisation on."""
         self.initialize(recorder, parameters)
+        self.pacer = pacer
         try:
             self.advance(recorder, 0, self.settings.steps, progress)
         except _Ended as ended:
             self.ending = ended.ending
+        finally:
+            self.pacer = None
 
     def _do_step(self, name: str, slave: Slave, t: float, h: float,
                  recorder: Recorder | None) -> None:
@@ -468,9 +476,17 @@ class Simulation:
             recorder.record(t_next, self._row())
         if progress is not None and progress(t_next, s.start_time, s.stop_time) is False:
             raise _Ended(Ending(None, t_next))
+        if self.pacer is not None:
+            self.pacer.pace(t_next)
         if self.stop_requested:
             raise Interrupted(f"interrupted at t = {t_next:.6g} s, after {k + 1} of "
                               f"{s.steps} steps", t_next)
+
+    def _start_pacing(self, t: float) -> None:
+        """A real-time run's clock starts with its first step (the set-up before it, the
+        C loop's plan, is not a step's time)."""
+        if self.pacer is not None and self.pacer.t0 is None:
+            self.pacer.start(t)
 
     def advance(self, recorder: Recorder | None, first: int, last: int,
                 progress: Callable[[float, float, float], None] | None = None) -> None:
@@ -487,10 +503,12 @@ class Simulation:
         self.hot_loop = hotloop.why_not(self, progress, native) is None
         if self.hot_loop:  # native FMI 2.0/3.0 FMUs: the same steps in C (master.hotloop)
             hot = hotloop.HotLoop(self)
+            self._start_pacing(s.time(first))
             try:
                 return hot.advance(recorder, first, last)
             finally:
                 hot.release()
+        self._start_pacing(s.time(first))
         if s.ratios or fixed:
             return self._multi_rate(recorder, first, last, progress)
         order = self.order

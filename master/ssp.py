@@ -134,9 +134,10 @@ def _connectors(element: etree._Element) -> list[Connector]:
 
 
 def _master_settings(system: etree._Element, where: str
-                     ) -> tuple[float | None, list | None, dict[str, float]]:
-    """The master's annotation: stepSize, order, and the step of each component that has
-    its own (``<Component name="NAME" stepSize="H"/>`` children)."""
+                     ) -> tuple[float | None, list | None, dict[str, float], float | None]:
+    """The master's annotation: stepSize, order, the step of each component that has
+    its own (``<Component name="NAME" stepSize="H"/>`` children), and realTimeFactor
+    (master.pacing)."""
     for annotation in system.findall("ssd:Annotations/ssc:Annotation", NS):
         if annotation.get("type") != ANNOTATION_TYPE or len(annotation) == 0:
             continue
@@ -154,8 +155,14 @@ def _master_settings(system: etree._Element, where: str
                 raise SystemFileError(f"{label}: component {name!r} has two step sizes")
             steps[name] = _float(value, f"{label}: component {name}: stepSize")
         step = _float(step, f"{label}: stepSize") if step is not None else None
-        return step, order.replace(",", " ").split() if order else None, steps
-    return None, None, {}
+        factor = settings.get("realTimeFactor")
+        if factor is not None:
+            factor = _float(factor, f"{label}: realTimeFactor")
+            if not (math.isfinite(factor) and factor > 0.0):
+                raise SystemFileError(f"{label}: realTimeFactor {factor} must be a finite "
+                                      "number > 0")
+        return step, order.replace(",", " ").split() if order else None, steps, factor
+    return None, None, {}, None
 
 
 MAPPINGS = ("BooleanMappingTransformation", "IntegerMappingTransformation",
@@ -312,7 +319,7 @@ def read_system(path: Path, workdir: Path) -> SystemDescription:
         connections.append(Connection(start, end, factor, offset, mapping_kind=kind,
                                       mapping=entries, suppress_units=boolean_text(
                                           c.get("suppressUnitConversion", "false"))))
-    step, order, component_steps = _master_settings(system, where)
+    step, order, component_steps, real_time = _master_settings(system, where)
     experiment = root.find("ssd:DefaultExperiment", NS)
     osp_step = _osp_base_step(experiment, where) if experiment is not None else None
     if step is None:  # the OSP annotation, as libcosim reads it
@@ -325,7 +332,8 @@ def read_system(path: Path, workdir: Path) -> SystemDescription:
     description = SystemDescription(system.get("name", path.stem), path, components,
                                     connections, step=step, order=order,
                                     component_steps=component_steps, units=_units(root),
-                                    algorithm="jacobi" if osp_step is not None else None)
+                                    algorithm="jacobi" if osp_step is not None else None,
+                                    real_time=real_time)
     if experiment is not None:
         description.start_time = float(experiment.get("startTime", 0.0))
         stop = experiment.get("stopTime")

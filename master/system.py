@@ -86,3 +86,6 @@ class SystemDescription:
     #: the units the system file defines: name -> (kg, m, s, A, K, mol, cd, rad exponents,
     #: factor, offset) of its SSP BaseUnit
     units: dict[str, tuple] = field(default_factory=dict)
+    #: the real-time factor the file asks for (its master annotation's
+    #: ``realTimeFactor``; None: as fast as it can; master.pacing)
+    real_time: float | None = None

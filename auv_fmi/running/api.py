@@ -35,7 +35,8 @@ def simulate(filename: str | Path, start_time: float | None = None,
              output: Iterable[str] | None = None, input: np.ndarray | None = None,
              step_finished: Callable[[float, object], bool | None] | None = None,
              algorithm: str | None = None, parameter_files: Iterable[str | Path] = (),
-             results_file: str | Path | None = None) -> np.ndarray:
+             results_file: str | Path | None = None,
+             real_time: float | None = None) -> np.ndarray:
     """Simulate a system or one FMU and return the result as a structured array.
 
     The arguments that fmpy's ``simulate_fmu`` also has mean the same:
@@ -48,7 +49,9 @@ def simulate(filename: str | Path, start_time: float | None = None,
     as fmpy does), ``step_finished(time, runner)`` (called after every step with the
     :class:`master.Runner`, where fmpy passes its recorder; False ends the run there).
     Beyond fmpy: ``algorithm`` ("gauss-seidel" or "jacobi"; default: the system's),
-    ``parameter_files`` (``.ssv``), ``results_file`` (a CSV streamed as the run goes).
+    ``parameter_files`` (``.ssv``), ``results_file`` (a CSV streamed as the run goes),
+    ``real_time`` (a real-time factor: each step held to the wall clock, master.pacing;
+    default: the system file's).
     Errors are :class:`master.errors.MasterError` with a message naming what is wrong.
     """
     single = _single_fmu(filename)
@@ -68,7 +71,8 @@ def simulate(filename: str | Path, start_time: float | None = None,
         if step_finished is not None:
             def progress(time: float, start: float, stop: float) -> bool | None:
                 return step_finished(time, runner)
-        results = runner.run(values, results_file, True, progress, input)
+        results = runner.run(values, results_file, True, progress, input,
+                             real_time=real_time)
     table = results.table
     if single is not None:
         table = table.copy()

@@ -1,5 +1,8 @@
 """Test FMU whose step goes wrong at ``fail_at`` in the way ``mode`` says:
-1 an output becomes NaN, 2 a Python exception (guarded: fmi2Error), 3 a discarded step."""
+1 an output becomes NaN, 2 a Python exception (guarded: fmi2Error), 3 a discarded step,
+4 the one step from ``fail_at`` takes 0.2 s of wall time (a slow step)."""
+
+import time
 
 from pythonfmu.enums import Fmi2Status
 
@@ -9,13 +12,16 @@ from fmu_common.slave import GuardedSlave as Fmi2Slave  # pythonfmu finds "(Fmi2
 class Faults(Fmi2Slave):
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
-        self.add_parameter("mode", 0.0, "0 fine, 1 NaN output, 2 exception, 3 discard")
+        self.add_parameter("mode", 0.0, "0 fine, 1 NaN output, 2 exception, 3 discard, "
+                           "4 one slow step")
         self.add_parameter("fail_at", 1e9, "time of the fault [s]")
         self.add_input("u", 0.0, "ignored input")
         self.add_output("y", 0.0, "time at the end of the step [s]")
 
     def step(self, t, h):
-        if t >= self.fail_at - 1e-12:
+        if self.mode == 4 and abs(t - self.fail_at) < 1e-9:
+            time.sleep(0.2)
+        elif t >= self.fail_at - 1e-12:
             if self.mode == 1:
                 self.y = float("nan")
                 return None
