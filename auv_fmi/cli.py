@@ -162,7 +162,7 @@ def _run(args: argparse.Namespace) -> int:
         return _fail("run", ValueError("--real-time paces the co-simulation master: drop "
                                        "--in-process"), 2)
     order = args.order.replace(",", " ").split() if args.order else None
-    bar = ProgressBar()
+    bar = ProgressBar(quiet=args.quiet > 0)
     began = time.monotonic()
     existed = out.exists()
     try:
@@ -497,7 +497,7 @@ def _sweep(args: argparse.Namespace) -> int:
     total = len(systems) * args.samples
     failed = 0
     bar = ProgressBar(delay=0.0, describe=lambda done, _, runs: (
-        f"{done:.0f}/{runs:.0f} runs, {failed} failed"))
+        f"{done:.0f}/{runs:.0f} runs, {failed} failed"), quiet=args.quiet > 0)
     rows: list[dict] = []
     began = time.monotonic()
     where = args.scheduler or f"a local cluster of {args.workers} worker processes"
@@ -549,7 +549,7 @@ def _realism(args: argparse.Namespace) -> int:
     if args.workers < 1 or args.stop_time <= 60.0:
         return _fail("realism", ValueError("give --workers >= 1 and a --stop-time above "
                                            "the 60 s transient"), 2)
-    print(realism.main(args.out, args.workers, args.stop_time), end="")
+    print(realism.main(args.out, args.workers, args.stop_time, quiet=args.quiet > 0), end="")
     return 0
 
 
@@ -557,7 +557,8 @@ def _ablation(args: argparse.Namespace) -> int:
     from auv_fmi.studies import ablation
 
     which = "vehicles" if args.vehicles else "cases"
-    table = ablation.table(ablation.run_all(workers=args.workers, table=which))
+    table = ablation.table(ablation.run_all(workers=args.workers, table=which,
+                                            quiet=args.quiet > 0))
     print(table)
     if args.out:
         Path(args.out).write_text(table + "\n")

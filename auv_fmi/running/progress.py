@@ -1,49 +1,72 @@
-"""A text progress bar on a terminal, shown only for runs longer than a few seconds."""
+"""Progress on a terminal with tqdm, the field's convention: a run's simulated time, a
+sweep's or a study's runs. Drawn only on a terminal (not in a pipe, a log or CI) and not
+with ``-q``; tqdm is imported only when a bar is drawn (the command's start-up stays
+short)."""
 
 from __future__ import annotations
 
 import sys
-import time
-from collections.abc import Callable
-from typing import TextIO
+from collections.abc import Callable, Iterable, Iterator
+from typing import TextIO, TypeVar
+
+T = TypeVar("T")
+#: the bar's look: percentage, bar, what it counts, time left
+BAR_FORMAT = "{percentage:5.1f} % |{bar:30}| {postfix}  ETA {remaining}"
 
 
 def simulated_time(t: float, start: float, stop: float) -> str:
     return f"t = {t:8.2f} s"
 
 
+def shown(stream: TextIO, quiet: bool) -> bool:
+    """Whether a bar is drawn on ``stream``: a terminal, and not quiet."""
+    return not quiet and stream.isatty()
+
+
 class ProgressBar:
     """Call with (position, start, stop) after each step (of a run: simulated time; of a
-    sweep: runs done, 0, runs); draws on ``stream`` if it is a terminal, from ``delay``
-    seconds of wall time on. ``describe`` gives the text after the percentage."""
+    sweep: runs done, 0, runs); draws a tqdm bar on ``stream`` if it is a terminal and not
+    ``quiet``, from ``delay`` seconds of wall time on (tqdm's delay). ``describe`` gives
+    the text after the bar."""
 
-    def __init__(self, stream: TextIO = sys.stderr, delay: float = 2.0, width: int = 30,
-                 describe: Callable[[float, float, float], str] = simulated_time):
-        self.stream, self.width, self.describe = stream, width, describe
-        self.enabled = stream.isatty()
-        self.began = time.monotonic()
-        self.delay = delay
-        self._next = self.began + delay
-        self.shown = False
+    def __init__(self, stream: TextIO = sys.stderr, delay: float = 2.0,
+                 describe: Callable[[float, float, float], str] = simulated_time,
+                 quiet: bool = False):
+        self.stream, self.delay, self.describe = stream, delay, describe
+        self.enabled = shown(stream, quiet)
+        self._bar = None
 
     def __call__(self, t: float, start: float, stop: float, force: bool = False) -> None:
         if not self.enabled:
             return
-        now = time.monotonic()
-        if now < self._next and not force:
-            return
-        self._next = now + 0.2
-        fraction = min(1.0, (t - start) / (stop - start))
-        filled = int(self.width * fraction)
-        elapsed = now - self.began
-        eta = elapsed * (1.0 - fraction) / fraction if fraction > 0 else 0.0
-        self.stream.write(f"\r[{'#' * filled}{'.' * (self.width - filled)}] "
-                          f"{100 * fraction:5.1f} %  {self.describe(t, start, stop)}  "
-                          f"ETA {eta:5.0f} s")
-        self.stream.flush()
-        self.shown = True
+        if self._bar is None:
+            from tqdm import tqdm
+
+            self._bar = tqdm(total=stop - start, file=self.stream, delay=self.delay,
+                             bar_format=BAR_FORMAT, mininterval=0.2, dynamic_ncols=True)
+        bar = self._bar
+        bar.n = min(t - start, stop - start)
+        bar.set_postfix_str(self.describe(t, start, stop), refresh=False)
+        if force:
+            bar.refresh()
+        else:
+            bar.update(0)  # redraws when mininterval has passed
 
     def close(self) -> None:
-        if self.shown:
-            self.stream.write("\n")
-            self.stream.flush()
+        if self._bar is not None:
+            self._bar.close()
+            self._bar = None
+
+
+def track(items: Iterable[T], total: int, what: str, quiet: bool = False,
+          stream: TextIO = sys.stderr) -> Iterator[T]:
+    """``items`` as they come, with a bar of ``total`` ``what`` (e.g. "runs") on a
+    terminal unless ``quiet``."""
+    if not shown(stream, quiet):
+        yield from items
+        return
+    from tqdm import tqdm
+
+    with tqdm(items, total=total, file=stream, unit=f" {what}", mininterval=0.2,
+              dynamic_ncols=True) as bar:
+        yield from bar

@@ -50,11 +50,15 @@ def _run(case: tuple[str, str]) -> tuple[str, dict[str, float]]:
     return name, tracking_metrics(simulate(TABLES[table][name]))
 
 
-def run_all(workers: int = 2, table: str = "cases") -> dict[str, dict[str, float]]:
+def run_all(workers: int = 2, table: str = "cases",
+            quiet: bool = False) -> dict[str, dict[str, float]]:
     """Metrics of every case of ``table`` (a key of TABLES: "cases" or "vehicles"), in
-    its order."""
+    its order; a progress bar on a terminal unless ``quiet``."""
+    from auv_fmi.running.progress import track
+
+    cases = [(table, name) for name in TABLES[table]]
     with ProcessPoolExecutor(max_workers=workers) as pool:
-        return dict(pool.map(_run, [(table, name) for name in TABLES[table]]))
+        return dict(track(pool.map(_run, cases), len(cases), "runs", quiet))
 
 
 def table(results: dict[str, dict[str, float]]) -> str:

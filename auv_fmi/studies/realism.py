@@ -94,12 +94,16 @@ def cases() -> list[Case]:
     return [Case(*values) for values in itertools.product(NOISE, LAGS, PERIODS, (True, False))]
 
 
-def run_all(workers: int = 2, stop_time: float = 300.0
+def run_all(workers: int = 2, stop_time: float = 300.0, quiet: bool = False
             ) -> dict[tuple[Case, bool], dict[str, float]]:
-    """Every case with both controllers: (case, lospid) -> metrics."""
+    """Every case with both controllers: (case, lospid) -> metrics; a progress bar on a
+    terminal unless ``quiet``."""
+    from auv_fmi.running.progress import track
+
     jobs = [(case, lospid, stop_time) for case in cases() for lospid in (False, True)]
     with ProcessPoolExecutor(max_workers=workers) as pool:
-        return {(case, lospid): m for case, lospid, m in pool.map(_run, jobs)}
+        return {(case, lospid): m for case, lospid, m in
+                track(pool.map(_run, jobs), len(jobs), "runs", quiet)}
 
 
 def _rates(m: dict[str, float]) -> str:
@@ -170,12 +174,13 @@ def estimate_drift(results, sc: RealisticScenario) -> str:
     return "\n".join(lines)
 
 
-def main(out=None, workers: int = 2, stop_time: float = 300.0) -> str:
-    """The tables as markdown (written to ``out`` if given)."""
+def main(out=None, workers: int = 2, stop_time: float = 300.0, quiet: bool = False) -> str:
+    """The tables as markdown (written to ``out`` if given); a progress bar on a terminal
+    unless ``quiet``."""
     sc = RealisticScenario(stop_time=stop_time)
     results = simulate(sc)
     text = ("## ARC against LOS + PID over noise, lag and period\n\n"
-            + table(run_all(workers, stop_time))
+            + table(run_all(workers, stop_time, quiet))
             + "\n\n## The navigation filter in systems/realistic.ssd's loop (ARC)\n\n"
             + filter_table(results)
             + "\n\n## The estimates in systems/realistic.ssd's loop\n\n"
