@@ -258,7 +258,9 @@ def test_the_wave_moves_the_plants_sway_as_it_says(exported, paper_ssd):
     with 10 N and 20 N the sway velocity departs from it at the wave's 0.5 rad/s, more
     with the larger wave (not twice as much: the plant's quadratic damping and the
     controller's adaptation are not linear)."""
-    shutil.copy(exported["Wave"], paper_ssd.parent.parent / "fmus" / "Wave.fmu")
+    fmus = paper_ssd.parent.parent / "fmus"  # the session's: with its OSP file, as
+    shutil.copy(exported["Wave"], fmus / "Wave.fmu")  # every FMU there has (test_osp)
+    shutil.copy(exported["Wave"].parent / "Wave_OspModelDescription.xml", fmus)
     waves = shutil.copy(EXAMPLES / "paper_native_wave.ssd", paper_ssd.parent)
     calm = simulate(paper_ssd.with_name("paper_native.ssd"), stop_time=160.0)
     window = calm.time >= 100.0
