@@ -17,7 +17,8 @@
 Gauss-Seidel at 0.01 s in the order controller, allocation, thrusters, plant, current,
 reference: the controller reads at t the state and the reference shown at t, the
 allocation its thrust and the plant's attitude at t. The current is 0 in the files
-(``--set current.speed_mean=0.2`` gives one; its variation is off). ``python -m
+(``--param current.speed_mean=0.2`` gives one, with ``controller.current_max=0.2``
+telling ARC; its variation is off). ``python -m
 auv_fmi.studies.six_dof`` rewrites them; tests/test_vehicles6.py keeps them equal to what
 this module writes.
 """
