@@ -244,6 +244,12 @@ def main() -> int:
         walls[name[:3]] = wall = measure_wall()
         print(f"{name:34s} {wall:9.2f} {1e6 * wall / steps:9.1f}")
     e, f, g, h = (walls[k] for k in ("(e)", "(f)", "(g)", "(h)"))
+    startup = statistics.median(cli_run_wall(NATIVE, 300.0) for _ in range(5))
+    began = time.perf_counter()
+    subprocess.run([sys.executable, "-c", "pass"], check=True)
+    bare = time.perf_counter() - began
+    print(f"{'(s) start-up: whole run, median of 5':34s} {startup:9.2f}   auv-fmi run "
+          f"systems/paper_native.ssd, 300 s (target <= 0.40 s; python -c pass: {bare:.2f} s)")
     print(f"\nh/g = {h / g:.2f}   (target <= 0.2: the native system's whole run against the "
           "pythonfmu system's)")
     print(f"e/f = {e / f:.2f}   (target <= 1: our master against libcosim on the native "
