@@ -14,13 +14,13 @@ from allocation_fmu.core import Allocation, AllocationParameters, commands_for
 from fmu_common.slave import PAPER_EXPERIMENT
 from fmu_common.slave import GuardedSlave as Fmi2Slave  # pythonfmu finds "(Fmi2Slave):"
 from fmu_common.validate import check_inputs
+from t200_fmu.core import COMMANDS
 
 INPUTS = {"tau_u": "surge force demanded by the controller [N]",
           "tau_r": "yaw moment demanded by the controller [N m]",
           "tau_w": "heave force demanded by the controller, down [N]",
           "phi": "roll [rad]", "theta": "pitch [rad]", "p": "roll rate [rad/s]",
           "q": "pitch rate [rad/s]"}
-COMMANDS = tuple(f"V_{i}" for i in range(1, 9))
 PARAMETERS = {
     "omega": "natural frequency of the roll and pitch hold [rad/s]",
     "zeta": "damping ratio of the roll and pitch hold [1]",

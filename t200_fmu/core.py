@@ -26,6 +26,9 @@ import numpy as np
 
 from fmu_common.validate import positive
 
+#: the eight thrusters' normalised commands, as the thrusters' and the allocation's FMUs
+#: name them (ArduSub's numbering: T1-T4 vectored, T5-T8 vertical)
+COMMANDS = tuple(f"V_{i}" for i in range(1, 9))
 #: eq. (18): the coefficients of V^9, V^7, V^5, V^3, V
 CURVE = (-140.3, 389.9, -404.1, 176.0, 8.9)
 #: K(s), numerator and denominator, highest power first

@@ -13,9 +13,8 @@ import numpy as np
 from fmu_common.slave import PAPER_EXPERIMENT
 from fmu_common.slave import GuardedSlave as Fmi2Slave  # pythonfmu finds "(Fmi2Slave):"
 from fmu_common.validate import check_inputs
-from t200_fmu.core import Motors, T200Parameters, configuration
+from t200_fmu.core import COMMANDS, Motors, T200Parameters, configuration
 
-COMMANDS = tuple(f"V_{i}" for i in range(1, 9))
 THRUSTS = tuple(f"thrust_{i}" for i in range(1, 9))
 WRENCH = {"tau_u": "body force X, surge [N]", "tau_v": "body force Y, sway [N]",
           "tau_w": "body force Z, heave, down [N]", "tau_p": "body moment K, roll [N m]",

@@ -111,9 +111,7 @@ def test_current_max_helps_in_the_current(table, paper_ssd):
     path = paper_ssd.parent / "bluerov2_6dof_wrench_native.ssd"
     result = auv_fmi.simulate(path, start_values={"current.speed_mean": 0.2,
                                                   "current.direction_mean": math.pi / 2})
-    window = result["time"] >= 60.0
-    untold = np.hypot(result["plant.x"] - result["reference.x_d"],
-                      result["plant.y"] - result["reference.y_d"])[window].max()
+    untold = auv_fmi.tracking_metrics(result, (60.0, None))["horizontal_max"]
     assert told.max < 0.6 * untold
 
 

@@ -29,22 +29,20 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from allocation_fmu.core import Allocation
-from auv_fmi.studies.systems import REFERENCE, STATE, THRUST, system_text
+from auv_fmi.studies.systems import CURRENT, REFERENCE, STATE, THRUST, system_text
+from auv_fmi.studies.systems import NATIVE as REALISTIC_NATIVE
 from lospid_fmu.core import LOSPIDParameters
-from plant6_fmu.core import BLUEROV2_HEAVY, REMUS100, Vehicle6Parameters, four_dof
+from plant6_fmu.core import BLUEROV2_HEAVY, INPUT_NAMES, REMUS100, Vehicle6Parameters, four_dof
+from t200_fmu.core import COMMANDS
 
 ROOT = Path(__file__).resolve().parents[2]
 WRITER = "auv_fmi.studies.six_dof"
-CURRENT = ("current_x", "current_y", "current_z")
 ATTITUDE = ("phi", "theta", "p", "q")
-COMMANDS = tuple(f"V_{i}" for i in range(1, 9))
-WRENCH = ("tau_u", "tau_v", "tau_w", "tau_p", "tau_q", "tau_r")
+WRENCH = INPUT_NAMES[:6]  # the plant's body wrench, as the thrusters output it
 ORDER = ("controller", "allocation", "thrusters", "plant", "current", "reference")
-#: the C twin of each FMU of these loops
-NATIVE = {"HelixReference": "HelixReferenceC", "ARCController": "ARCControllerC",
-          "LOSPIDController": "LOSPIDControllerC", "AUVPlant6": "AUVPlant6C",
-          "ThrustAllocation": "ThrustAllocationC", "T200Thrusters": "T200ThrustersC",
-          "OceanCurrent": "OceanCurrentC"}
+#: the C twin of each FMU of these loops: the realistic loop's and the vehicles' own
+NATIVE = REALISTIC_NATIVE | {"AUVPlant6": "AUVPlant6C", "ThrustAllocation": "ThrustAllocationC",
+                           "T200Thrusters": "T200ThrustersC"}
 #: no current in the files (set current.speed_mean), and none of its variation
 STILL_WATER = {"current.speed_mean": 0.0, "current.speed_sigma": 0.0,
                "current.direction_sigma": 0.0}
@@ -208,14 +206,11 @@ def measure(system: str, speed: float = 0.0, direction: float = 0.0,
     if "lospid" not in system:
         values["controller.current_max"] = speed
     result = auv_fmi.simulate(path, stop_time=stop_time, start_values=values)
-    window = result["time"] >= 60.0
-    error = np.hypot(result["plant.x"] - result["reference.x_d"],
-                     result["plant.y"] - result["reference.y_d"])[window]
-    depth = np.abs(result["plant.z"] - result["reference.z_d"])[window]
+    m = auv_fmi.tracking_metrics(result, (60.0, None))
+    window = result["time"] >= m["window_start"] - 1e-9
     attitude = np.maximum(np.abs(result["plant.phi"]), np.abs(result["plant.theta"]))[window]
-    return Row(system, speed, direction, float(error.max()),
-               float(np.sqrt(np.mean(error ** 2))), float(depth.max()),
-               float(np.degrees(attitude.max())))
+    return Row(system, speed, direction, m["horizontal_max"], m["horizontal_rms"],
+               m["depth_max"], float(np.degrees(attitude.max())))
 
 
 def table(systems: list[str]) -> str:
