@@ -36,10 +36,13 @@ def _fail(command: str, error: Exception, code: int = 1) -> int:
 
 # ---------------------------------------------------------------------------- build
 def _build(args: argparse.Namespace) -> int:
-    from auv_fmi.packaging.build import BuildError, build_all
+    from auv_fmi.packaging.build import BuildError, build_all, build_edition
 
     try:
-        for fmu in build_all(Path(args.out), status_bridge=args.status_bridge):
+        built = (build_all(Path(args.out), status_bridge=args.status_bridge)
+                 if args.fmi_version is None else
+                 build_edition(Path(args.out), args.fmi_version, args.status_bridge))
+        for fmu in built:
             print(f"built {fmu}")
     except BuildError as error:
         return _fail("build", error)
@@ -620,6 +623,10 @@ def parser() -> argparse.ArgumentParser:
     build.add_argument("--out", default="fmus", help="folder for the FMUs (default: fmus)")
     build.add_argument("--no-status-bridge", dest="status_bridge", action="store_false",
                        help="keep pythonfmu's binary alone (errors then show as fmi2Discard)")
+    build.add_argument("--fmi-version", choices=("2", "3"), default=None,
+                       help="only the FMUs of this FMI version (3: the FMI 3.0 editions of "
+                            "the pythonfmu FMUs, by pythonfmu3, and of the C FMUs); default: "
+                            "both")
     build.set_defaults(run=_build)
 
     export = command("export", help="package a pythonfmu slave of your own as the "

@@ -359,3 +359,47 @@ int python_host_prepare(const char *resources, char *message, size_t size)
     pthread_mutex_unlock(&lock);
     return outcome;
 }
+
+/* pythonfmu's (or pythonfmu3's) exported release of its static interpreter state, called
+ * at exit before the C++ exit handlers run (status_bridge.c explains why). */
+static void (*release_python_state)(void) = NULL;
+
+static void release_at_exit(void)
+{
+    if (release_python_state != NULL) release_python_state();
+}
+
+void *python_host_load_inner(void *anchor, const char *inner_name, int logging,
+                             char *message, size_t size)
+{
+    Dl_info info;
+    char path[PATH_MAX], resources[PATH_MAX];
+    char *slash;
+    void *inner;
+    message[0] = '\0';
+    if (dladdr(anchor, &info) == 0 || info.dli_fname == NULL ||
+        strlen(info.dli_fname) + strlen(inner_name) + 16 >= sizeof(path)) {
+        snprintf(message, size, "status bridge: cannot find the folder of this FMU's binary");
+        return NULL;
+    }
+    strcpy(path, info.dli_fname);
+    slash = strrchr(path, '/');
+    if (slash == NULL) {
+        snprintf(message, size, "status bridge: %s is not a path", path);
+        return NULL;
+    }
+    /* <fmu>/binaries/<platform>/X.so -> <fmu>/resources (FMI 2.0 and 3.0 alike) */
+    snprintf(resources, sizeof(resources), "%.*s/../../resources", (int)(slash - path), path);
+    if (!python_host_prepare(resources, message, size)) return NULL;
+    if (!logging) message[0] = '\0';
+    dlopen(info.dli_fname, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE); /* pin the bridge */
+    strcpy(slash + 1, inner_name);
+    inner = dlopen(path, RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
+    if (inner == NULL) {
+        snprintf(message, size, "status bridge: cannot load %s: %s", path, dlerror());
+        return NULL;
+    }
+    *(void **)&release_python_state = dlsym(inner, "finalizePythonInterpreter");
+    if (release_python_state != NULL) atexit(release_at_exit);
+    return inner;
+}

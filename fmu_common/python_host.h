@@ -21,4 +21,16 @@
  */
 int python_host_prepare(const char *resources, char *message, size_t size);
 
+/*
+ * Load pythonfmu's library `inner_name` from the folder of the library that contains
+ * `anchor` (the FMU's binary, the status bridge), once Python is ready
+ * (python_host_prepare with the FMU's resources folder, <binary's folder>/../../resources).
+ * The bridge and the library are never unloaded, and an exit handler releases
+ * pythonfmu's interpreter state first (status_bridge.c says why). Returns the handle, or
+ * NULL with the reason in `message`; on success `message` says which Python is used if
+ * `logging`, else it is empty. Call it with a lock held: it is not thread-safe.
+ */
+void *python_host_load_inner(void *anchor, const char *inner_name, int logging,
+                             char *message, size_t size);
+
 #endif

@@ -42,7 +42,6 @@
 #define INNER_NAME "pythonfmu-export.so"
 
 static void *inner = NULL;
-static void (*release_python_state)(void) = NULL;
 static pthread_mutex_t load_lock = PTHREAD_MUTEX_INITIALIZER;
 
 #define FMI_FUNCTIONS(X) \
@@ -66,49 +65,23 @@ static void report(const fmi2CallbackFunctions *functions, fmi2String instanceNa
                           "%s", message);
 }
 
-/* The exit handler: release pythonfmu's static interpreter state (see the top). */
-static void release_at_exit(void)
-{
-    if (release_python_state != NULL) release_python_state();
-}
-
 /* Start Python if needed, then load pythonfmu's library from the folder this library
- * was loaded from; 0 after logging why not. Called with load_lock held. */
+ * was loaded from (python_host_load_inner); 0 after logging why not. Called with
+ * load_lock held. */
 static int load_inner_locked(const fmi2CallbackFunctions *functions, fmi2String instanceName,
                              fmi2Boolean loggingOn)
 {
-    Dl_info info;
-    char path[PATH_MAX], resources[PATH_MAX], message[16384];
-    char *slash;
+    char message[16384];
     if (inner != NULL) return 1;
-    if (dladdr((void *)&load_inner_locked, &info) == 0 || info.dli_fname == NULL ||
-        strlen(info.dli_fname) + sizeof(INNER_NAME) + 16 >= sizeof(path)) {
-        report(functions, instanceName, fmi2Error, "logStatusError",
-               "status bridge: cannot find the folder of this FMU's binary");
-        return 0;
-    }
-    strcpy(path, info.dli_fname);
-    slash = strrchr(path, '/');
-    if (slash == NULL) return 0;
-    /* <fmu>/binaries/linux64/X.so -> <fmu>/resources */
-    snprintf(resources, sizeof(resources), "%.*s/../../resources", (int)(slash - path), path);
-    if (!python_host_prepare(resources, message, sizeof(message))) {
-        report(functions, instanceName, fmi2Error, "logStatusError", message);
-        return 0;
-    }
-    if (loggingOn) report(functions, instanceName, fmi2OK, "logStatusOK", message);
-    dlopen(info.dli_fname, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE); /* pin this library */
-    strcpy(slash + 1, INNER_NAME);
-    inner = dlopen(path, RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
+    inner = python_host_load_inner((void *)&load_inner_locked, INNER_NAME, loggingOn,
+                                   message, sizeof(message));
     if (inner == NULL) {
-        snprintf(message, sizeof(message), "status bridge: cannot load %s: %s", path, dlerror());
         report(functions, instanceName, fmi2Error, "logStatusError", message);
         return 0;
     }
+    if (message[0] != '\0') report(functions, instanceName, fmi2OK, "logStatusOK", message);
 #define RESOLVE(name) p_##name = (fmi2##name##TYPE *)dlsym(inner, "fmi2" #name);
     FMI_FUNCTIONS(RESOLVE)
-    *(void **)&release_python_state = dlsym(inner, "finalizePythonInterpreter");
-    if (release_python_state != NULL) atexit(release_at_exit);
     return p_Instantiate != NULL && p_DoStep != NULL && p_GetInteger != NULL;
 }
 

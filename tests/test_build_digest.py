@@ -10,6 +10,8 @@ from auv_fmi.packaging.build import (
     C_FMUS,
     DIGEST,
     FMUS,
+    PYTHON_FMUS,
+    ROOT,
     have_c_toolchain,
     is_current,
     source_digest,
@@ -39,13 +41,25 @@ def test_the_digest_changes_with_any_file_of_the_packages_and_only_then(tmp_path
     assert source_digest(root, status_bridge=False) != source_digest(root)
 
 
+def test_every_package_an_fmu_bundles_is_a_source_of_the_digest():
+    bundled = {package.name for spec in PYTHON_FMUS for package in spec.packages}
+    assert bundled <= set(build.SOURCE_PACKAGES)
+    assert {path.parent.name for path in build.C_FMUS.values()} <= \
+        set(build.SOURCE_PACKAGES)
+    assert all((ROOT / package).is_dir() for package in build.SOURCE_PACKAGES)
+
+
 def test_a_folder_is_current_with_the_digest_and_every_fmu(tmp_path):
-    names = [spec.identifier for spec in FMUS] + (list(C_FMUS) if have_c_toolchain() else [])
+    names = [spec.identifier for spec in PYTHON_FMUS] + (list(C_FMUS) if have_c_toolchain()
+                                                         else [])
     for name in names:
         (tmp_path / f"{name}.fmu").write_bytes(b"PK")
     assert not is_current(tmp_path)  # no digest: not made by a full build
     (tmp_path / DIGEST).write_text(source_digest() + "\n")
     assert is_current(tmp_path)
+    (tmp_path / "ARCController3.fmu").unlink()  # an FMI 3.0 edition of a pythonfmu FMU
+    assert not is_current(tmp_path)
+    (tmp_path / "ARCController3.fmu").write_bytes(b"PK")
     (tmp_path / f"{names[-1]}.fmu").unlink()
     assert not is_current(tmp_path)
     (tmp_path / f"{names[-1]}.fmu").write_bytes(b"PK")

@@ -20,7 +20,7 @@ import subprocess
 import sys
 import tempfile
 import zipfile
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import fmpy
@@ -48,6 +48,8 @@ __all__ = [
     "COMMON",
     "C_FMUS",
     "FMUS",
+    "FMUS3",
+    "PYTHON_FMUS",
     "PYTHON_HOST_CONFIG",
     "ROOT",
     "STATE_OPTIONS",
@@ -55,6 +57,7 @@ __all__ = [
     "FmuSpec",
     "build_all",
     "build_c_fmu",
+    "build_edition",
     "bundle",
 ]
 FMUS = (
@@ -82,6 +85,13 @@ FMUS = (
     FmuSpec("ThrustAllocation", ROOT / "allocation_fmu" / "slave_thrustallocation.py",
             (ROOT / "allocation_fmu", ROOT / "t200_fmu", ROOT / "plant6_fmu", COMMON)),
 )
+
+#: the FMI 3.0 edition of each (pythonfmu3): the same script and packages
+#: (auv_fmi.packaging.export.fmi3_script), identifier the FMI 2.0 one with "3" appended
+FMUS3 = tuple(replace(spec, identifier=f"{spec.identifier}3", fmi_version="3")
+              for spec in FMUS)
+#: the pythonfmu FMUs of a full build, FMI 2.0 and 3.0
+PYTHON_FMUS = FMUS + FMUS3
 
 
 #: FMUs written in C against the FMI headers that fmpy ships: folder with
@@ -287,19 +297,20 @@ def build_fmi1_fmu(identifier: str, source: Path, out: Path,
 
 #: the project's packages: every file of them is an input of the full build (more than
 #: the FMUs need, so that no input can be missed)
-SOURCE_PACKAGES = ("auv_fmi", "controller_fmu", "current_fmu", "fmu_common", "lospid_fmu",
-                   "master", "navigation_fmu", "plant_fmu", "reference_fmu", "sensors_fmu",
-                   "thruster_fmu")
+SOURCE_PACKAGES = ("allocation_fmu", "auv_fmi", "controller_fmu", "current_fmu", "fmu_common",
+                   "lospid_fmu", "master", "navigation_fmu", "plant6_fmu", "plant_fmu",
+                   "reference_fmu", "sensors_fmu", "t200_fmu", "thruster_fmu")
 #: the file in which a full build records the digest of its inputs (:func:`source_digest`)
 DIGEST = ".build-digest"
 
 
 def source_digest(root: Path = ROOT, status_bridge: bool = True) -> str:
     """A hash of what a full build of the project's FMUs depends on: the name and bytes
-    of every file of :data:`SOURCE_PACKAGES` under ``root``, the Python and pythonfmu
-    versions, whether a C toolchain and each cross-compiler are present, and the status
+    of every file of :data:`SOURCE_PACKAGES` under ``root``, the Python, pythonfmu and
+    pythonfmu3 versions, whether a C toolchain and each cross-compiler are present, and the status
     bridge setting."""
     import pythonfmu
+    import pythonfmu3
 
     digest = hashlib.sha256()
     for package in SOURCE_PACKAGES:
@@ -308,7 +319,8 @@ def source_digest(root: Path = ROOT, status_bridge: bool = True) -> str:
                 digest.update(f"{path.relative_to(root)}\0".encode())
                 digest.update(path.read_bytes())
     cross = [bool(shutil.which(target.compiler)) for target in CROSS_TARGETS]
-    digest.update(f"{sys.version}|{pythonfmu.__version__}|{bool(have_c_toolchain())}|"
+    digest.update(f"{sys.version}|{pythonfmu.__version__}|{pythonfmu3.__version__}|"
+                  f"{bool(have_c_toolchain())}|"
                   f"{cross}|{status_bridge}".encode())
     return digest.hexdigest()
 
@@ -320,28 +332,33 @@ def is_current(out: Path) -> bool:
     recorded = out / DIGEST
     if not recorded.is_file() or recorded.read_text().strip() != source_digest():
         return False
-    names = [spec.identifier for spec in FMUS] + (list(C_FMUS) if have_c_toolchain() else [])
+    names = [spec.identifier for spec in PYTHON_FMUS] + (list(C_FMUS) if have_c_toolchain()
+                                                         else [])
     return all((out / f"{name}.fmu").is_file() for name in names)
 
 
-def build_all(out: Path, specs: tuple[FmuSpec, ...] = FMUS, status_bridge: bool = True,
+def build_all(out: Path, specs: tuple[FmuSpec, ...] = PYTHON_FMUS, status_bridge: bool = True,
               c_fmus: dict[str, Path] | None = None) -> list[Path]:
-    """Build every FMU in ``specs`` into ``out``, with the status bridge where it can be
-    compiled (unless ``status_bridge`` is False), and the C FMUs (default: all of
-    C_FMUS when ``specs`` is the project's own list) where a C toolchain is present;
-    return their paths. Each FMU gets its ``<modelName>_OspModelDescription.xml``
-    beside it (auv_fmi.packaging.osp_groups). A full build (the defaults) records the digest of
+    """Build every FMU in ``specs`` (FMI 2.0 and 3.0 pythonfmu slaves) into ``out``, with
+    the status bridge of its FMI version where it can be compiled (unless
+    ``status_bridge`` is False), and the C FMUs (default: all of C_FMUS when ``specs``
+    is the project's own list) where a C toolchain is present; return their paths. Each
+    FMU gets its ``<modelName>_OspModelDescription.xml`` beside it
+    (auv_fmi.packaging.osp_groups). A full build (the defaults) records the digest of
     its inputs in ``out/.build-digest`` (:func:`is_current`)."""
     built = []
-    full = specs is FMUS and c_fmus is None
+    full = specs is PYTHON_FMUS and c_fmus is None
     digest = source_digest(status_bridge=status_bridge) if full else None
     (out / DIGEST).unlink(missing_ok=True)
     if c_fmus is None:
-        c_fmus = C_FMUS if specs is FMUS else {}
+        c_fmus = C_FMUS if specs is PYTHON_FMUS else {}
     with tempfile.TemporaryDirectory(prefix="auv_fmi_build_") as workdir:
-        bridge = compile_bridge(Path(workdir)) if status_bridge else None
+        bridges: dict[str, Path | None] = {}
         for spec in specs:  # as auv-fmi export builds a user's slave
-            built.append(export_slave(spec, out, bridge, Path(workdir)))
+            if status_bridge and spec.fmi_version not in bridges:
+                bridges[spec.fmi_version] = compile_bridge(Path(workdir), spec.fmi_version)
+            built.append(export_slave(spec, out, bridges.get(spec.fmi_version),
+                                      Path(workdir)))
     if c_fmus and not have_c_toolchain():
         log.warning("no C compiler or cmake: %s not built", ", ".join(c_fmus))
     else:
@@ -352,3 +369,13 @@ def build_all(out: Path, specs: tuple[FmuSpec, ...] = FMUS, status_bridge: bool 
     if digest is not None:
         (out / DIGEST).write_text(digest + "\n")
     return built
+
+
+def build_edition(out: Path, fmi_version: str, status_bridge: bool = True) -> list[Path]:
+    """``auv-fmi build --fmi-version``: only the FMUs of FMI ``fmi_version`` ("2": the
+    pythonfmu FMUs and the FMI 2.0 C FMUs; "3": their FMI 3.0 editions, pythonfmu3 and
+    C) into ``out``; not a full build, so no digest is recorded."""
+    specs = FMUS if fmi_version == "2" else FMUS3
+    c_fmus = {name: source for name, source in C_FMUS.items()
+              if (name in FMI3_EDITIONS) == (fmi_version == "3")}
+    return build_all(out, specs, status_bridge, c_fmus)

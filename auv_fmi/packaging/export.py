@@ -24,6 +24,11 @@ with fmi2Fatal. An exported FMU instead has:
   registered variables (``--state``);
 * with ``--osp``, the OSP model description beside the FMU (auv_fmi.packaging.osp_groups).
 
+The project's slaves are also built as FMI 3.0 FMUs with pythonfmu3 (:func:`export_slave`
+with a spec of ``fmi_version="3"``): the same script, its slave import and class
+statement rewritten for pythonfmu3 (:func:`fmi3_script`), behind the FMI 3.0 status
+bridge (fmu_common/status_bridge3.c).
+
 The project's own FMUs are built through the same function (:func:`export_slave`,
 ``auv-fmi build``). Each pythonfmu build runs in a child process, so that the slave
 modules imported while building do not stay in this interpreter.
@@ -54,8 +59,13 @@ log = logging.getLogger(__name__)
 
 ROOT = Path(__file__).resolve().parents[2]
 COMMON = ROOT / "fmu_common"
-BRIDGE_SOURCES = (COMMON / "status_bridge.c", COMMON / "python_host.c")
-BRIDGE_INNER = "pythonfmu-export.so"  # must match INNER_NAME in status_bridge.c
+#: the status bridge's sources for each FMI version
+BRIDGE_SOURCES = {"2": (COMMON / "status_bridge.c", COMMON / "python_host.c"),
+                  "3": (COMMON / "status_bridge3.c", COMMON / "python_host.c")}
+BRIDGE_INNER = "pythonfmu-export.so"  # must match INNER_NAME in status_bridge.c and ...3.c
+#: the folder of this platform's binary in each FMI version, and the pythonfmu module
+PLATFORM_FOLDER = {"2": "linux64", "3": "x86_64-linux"}
+PYTHONFMU = {"2": "pythonfmu", "3": "pythonfmu3"}
 PYTHON_HOST_CONFIG = "python_host.cfg"  # must match PYTHON_HOST_CONFIG in python_host.h
 #: pythonfmu's options for an FMU that saves, restores and serialises its state
 STATE_OPTIONS = ("--handle-state", "--serialize-state")
@@ -79,12 +89,16 @@ class FmuSpec:
     :func:`export` writes), which answers the status bridge's query; only then is the
     bridge installed (a plain pythonfmu slave would raise on the hidden value reference,
     which pythonfmu turns into fmi2Fatal).
+
+    ``fmi_version``: "2" (pythonfmu) or "3": the FMI 3.0 edition (pythonfmu3), whose
+    ``identifier`` is the FMI 2.0 class name with "3" appended (:func:`fmi3_script`).
     """
 
     identifier: str
     script: Path
     packages: tuple[Path, ...]
     guarded: bool = True
+    fmi_version: str = "2"
 
 
 def _module_name(path: Path) -> str | None:
@@ -107,10 +121,36 @@ def _sources(spec: FmuSpec) -> list[tuple[str, Path]]:
     return files
 
 
+#: the lines of a project slave script that name its FMI version (fmu_common.slave), and
+#: what the FMI 3.0 edition reads in their place (fmu_common.slave3)
+_SLAVE_IMPORT = re.compile(r"^(\s*from\s+fmu_common)\.slave(\s+import\b)", re.MULTILINE)
+_SLAVE_BASE = re.compile(r"\bGuardedSlave as Fmi2Slave\b")
+_SLAVE_CLASS = re.compile(r"^class (\w+)\(Fmi2Slave\):", re.MULTILINE)
+
+
+def fmi3_script(text: str, identifier: str) -> str:
+    """The FMI 3.0 edition of the slave script ``text``: fmu_common.slave's imports taken
+    from fmu_common.slave3 (GuardedSlave3 as Fmi3Slave, for pythonfmu3's loader) and the
+    class statement ``class X(Fmi2Slave):`` read as ``class X3(Fmi3Slave):``, whose name
+    ``identifier`` must be; nothing else changes. A :class:`BuildError` if the script does
+    not have those lines."""
+    classes = _SLAVE_CLASS.findall(text)
+    if len(classes) != 1 or f"{classes[0]}3" != identifier or not _SLAVE_BASE.search(text):
+        raise BuildError(f"an FMI 3.0 edition {identifier} needs a script with 'from "
+                         "fmu_common.slave import GuardedSlave as Fmi2Slave' and one "
+                         f"'class {identifier[:-1]}(Fmi2Slave):'")
+    text = _SLAVE_IMPORT.sub(r"\1.slave3\2", text)
+    text = _SLAVE_BASE.sub("GuardedSlave3 as Fmi3Slave", text)
+    return _SLAVE_CLASS.sub(lambda m: f"class {m.group(1)}3(Fmi3Slave):", text)
+
+
 def bundle(spec: FmuSpec, folder: Path) -> FmuSpec:
     """A copy of ``spec``'s script, packages and files in ``folder``, each package and
     module named with a tag that is a hash of all their content, the imports of them
-    rewritten to match (data files keep their names)."""
+    rewritten to match (data files keep their names). An FMI 3.0 spec's script is
+    :func:`fmi3_script` of it, named ``<script>_fmi3_<tag>.py`` (the FMI 2.0 edition's
+    is ``<script>_<tag>.py``: both editions in one interpreter keep their own), and
+    shares its packages' names with the FMI 2.0 edition (the same code)."""
     digest = hashlib.sha256()
     for name, path in _sources(spec):
         digest.update(name.encode() + b"\0" + path.read_bytes() + b"\0")
@@ -140,42 +180,51 @@ def bundle(spec: FmuSpec, folder: Path) -> FmuSpec:
                 if path.is_file() and "__pycache__" not in path.parts:
                     copy(path, target / path.relative_to(package))
         packages.append(target)
-    script = folder / f"{spec.script.stem}_{tag}.py"
-    copy(spec.script, script)
-    return FmuSpec(spec.identifier, script, tuple(packages), spec.guarded)
+    if spec.fmi_version == "3":
+        script = folder / f"{spec.script.stem}_fmi3_{tag}.py"
+        text = fmi3_script(spec.script.read_text(encoding="utf-8"), spec.identifier)
+        script.write_text(pattern.sub(lambda m: m.group(1) + renamed[m.group(2)], text)
+                          if pattern is not None else text, encoding="utf-8")
+    else:
+        script = folder / f"{spec.script.stem}_{tag}.py"
+        copy(spec.script, script)
+    return FmuSpec(spec.identifier, script, tuple(packages), spec.guarded, spec.fmi_version)
 
 
 def build_pythonfmu(spec: FmuSpec, out: Path, options: tuple[str, ...] = ()) -> Path:
-    """Run ``pythonfmu build`` for ``spec`` into ``out``; return the FMU path."""
+    """Run ``pythonfmu build`` (``pythonfmu3 build`` for FMI 3.0) for ``spec`` into
+    ``out``; return the FMU path."""
     out.mkdir(parents=True, exist_ok=True)
-    command = [sys.executable, "-m", "pythonfmu", "build", "-f", str(spec.script),
+    command = [sys.executable, "-m", PYTHONFMU[spec.fmi_version], "build", "-f", str(spec.script),
                "-d", str(out), *options, *map(str, spec.packages)]
     done = subprocess.run(command, capture_output=True, text=True, cwd=ROOT)
     fmu = out / f"{spec.identifier}.fmu"
     if done.returncode != 0 or not fmu.exists():
-        raise BuildError(f"pythonfmu could not build {fmu}:\n{done.stdout}{done.stderr}")
+        raise BuildError(f"{PYTHONFMU[spec.fmi_version]} could not build {fmu}:\n"
+                         f"{done.stdout}{done.stderr}")
     return fmu
 
 
-def compile_bridge(workdir: Path) -> Path | None:
-    """Compile the status bridge for this platform and this Python's headers; None if
-    that is not possible here."""
+def compile_bridge(workdir: Path, fmi_version: str = "2") -> Path | None:
+    """Compile the status bridge of FMI ``fmi_version`` for this platform and this
+    Python's headers; None if that is not possible here."""
     compiler = shutil.which("cc") or shutil.which("gcc")
     if not sys.platform.startswith("linux") or compiler is None:
         log.warning("no C compiler (or not Linux): FMUs are built without the status bridge; "
                     "their errors show as fmi2Discard instead of fmi2Error, and a native "
                     "host must provide Python itself (docs/importing.md)")
         return None
-    target = workdir / "status_bridge.so"
+    target = workdir / f"status_bridge{'3' if fmi_version == '3' else ''}.so"
+    sources = BRIDGE_SOURCES[fmi_version]
     include = Path(fmpy.__file__).parent / "c-code"
     python_include = sysconfig.get_paths()["include"]
     # -z defs: no symbol may stay undefined; libpython is looked up at run time, not linked.
     command = [compiler, "-O2", "-Wall", "-shared", "-fPIC", f"-I{include}",
-               f"-I{python_include}", "-o", str(target), *map(str, BRIDGE_SOURCES),
+               f"-I{python_include}", "-o", str(target), *map(str, sources),
                "-Wl,-z,defs", "-ldl", "-lpthread"]
     done = subprocess.run(command, capture_output=True, text=True)
     if done.returncode != 0:
-        raise BuildError(f"cannot compile {', '.join(map(str, BRIDGE_SOURCES))}:\n"
+        raise BuildError(f"cannot compile {', '.join(map(str, sources))}:\n"
                          f"{done.stderr}")
     return target
 
@@ -251,15 +300,16 @@ def complete_initial_unknowns(xml: bytes) -> bytes:
 
 
 def postprocess(fmu: Path, identifier: str, bridge: Path | None,
-                host_config: str | None = None, units: bool = True) -> None:
-    """Rewrite pythonfmu's ``fmu`` once: in modelDescription.xml the units (with
-    ``units``: the project's descriptions end in a unit in brackets,
-    auv_fmi.packaging.units) and the initial unknowns pythonfmu leaves out; if ``bridge``
-    is given, the status bridge in front of pythonfmu's linux64 binary (which moves to
-    ``binaries/linux64/pythonfmu-export.so``) and ``host_config`` as
-    resources/python_host.cfg."""
-    binary = f"binaries/linux64/{identifier}.so"
-    inner = f"binaries/linux64/{BRIDGE_INNER}"
+                host_config: str | None = None, units: bool = True,
+                fmi_version: str = "2") -> None:
+    """Rewrite pythonfmu's (or pythonfmu3's, ``fmi_version`` "3") ``fmu`` once: in
+    modelDescription.xml the units (with ``units``: the project's descriptions end in a
+    unit in brackets, auv_fmi.packaging.units) and, in FMI 2.0, the initial unknowns
+    pythonfmu leaves out; if ``bridge`` is given, the status bridge in front of
+    pythonfmu's binary for this platform (which moves to ``pythonfmu-export.so`` in the
+    same folder) and ``host_config`` as resources/python_host.cfg."""
+    folder = f"binaries/{PLATFORM_FOLDER[fmi_version]}"
+    binary, inner = f"{folder}/{identifier}.so", f"{folder}/{BRIDGE_INNER}"
     with zipfile.ZipFile(fmu) as source:
         entries = [(info, source.read(info)) for info in source.infolist()]
     names = {info.filename for info, _ in entries}
@@ -269,8 +319,9 @@ def postprocess(fmu: Path, identifier: str, bridge: Path | None,
     with zipfile.ZipFile(temporary, "w", zipfile.ZIP_DEFLATED) as target:
         for info, data in entries:
             if info.filename == "modelDescription.xml":
-                target.writestr(info, complete_initial_unknowns(
-                    add_units(data) if units else data))
+                data = add_units(data) if units else data
+                target.writestr(info, complete_initial_unknowns(data)
+                                if fmi_version == "2" else data)
             elif bridge is not None and info.filename == binary:
                 target.writestr(inner, data)
                 target.write(bridge, binary)
@@ -284,17 +335,18 @@ def postprocess(fmu: Path, identifier: str, bridge: Path | None,
 def export_slave(spec: FmuSpec, out: Path, bridge: Path | None, workdir: Path,
                  state: bool = True, osp: bool = False, units: bool = True) -> Path:
     """Build ``spec`` into ``out`` as every FMU of the project is built: bundled under
-    tagged names, by pythonfmu (with FMU state if ``state``), the model description
-    completed (:func:`postprocess`; units from the descriptions if ``units``), the status
-    bridge ``bridge`` and the Python launcher's configuration installed when the slave
-    is guarded, the OSP model description beside it if ``osp``; return the FMU's path."""
+    tagged names, by pythonfmu or pythonfmu3 (``spec.fmi_version``; with FMU state if
+    ``state``), the model description completed (:func:`postprocess`; units from the
+    descriptions if ``units``), the status bridge ``bridge`` (of the spec's FMI version)
+    and the Python launcher's configuration installed when the slave is guarded, the
+    OSP model description beside it if ``osp``; return the FMU's path."""
     spec = bundle(spec, workdir / spec.identifier)
     fmu = build_pythonfmu(spec, out, STATE_OPTIONS if state else ())
     if bridge is not None and spec.guarded:
         postprocess(fmu, spec.identifier, bridge, python_host_config(third_party_imports(spec)),
-                    units=units)
+                    units=units, fmi_version=spec.fmi_version)
     else:
-        postprocess(fmu, spec.identifier, None, units=units)
+        postprocess(fmu, spec.identifier, None, units=units, fmi_version=spec.fmi_version)
     if osp:
         osp_groups.describe(fmu)
     return fmu

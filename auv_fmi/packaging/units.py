@@ -2,9 +2,9 @@
 
 pythonfmu writes no units. Every variable description of our FMUs ends its quantity with
 a unit in brackets ("surge thrust [N]", "yaw damping [N m s/rad]"); this step turns each
-into an FMI 2.0 unit name ("N", "N.m.s/rad"), adds the ``unit`` attribute to the
-variable's ``<Real>`` element and one ``<Unit>`` with its SI ``<BaseUnit>`` exponents to
-``<UnitDefinitions>``.
+into an FMI unit name ("N", "N.m.s/rad"), adds the ``unit`` attribute to the
+variable's ``<Real>`` element (FMI 2.0; FMI 3.0: to its ``<Float64>`` element, pythonfmu3's
+FMUs) and one ``<Unit>`` with its SI ``<BaseUnit>`` exponents to ``<UnitDefinitions>``.
 """
 
 from __future__ import annotations
@@ -48,13 +48,21 @@ def unit_of(description: str | None) -> str | None:
     return match.group(1).strip() if match else None
 
 
+def _reals(root) -> list[tuple[etree._Element, etree._Element]]:
+    """(the element with the description, the element that takes the unit) of every
+    real variable: FMI 2.0's ScalarVariable and its Real, FMI 3.0's Float64 twice."""
+    if root.get("fmiVersion", "").startswith("3"):
+        return [(v, v) for v in root.iterfind("ModelVariables/Float64")]
+    return [(v, v.find("Real")) for v in root.iter("ScalarVariable")]
+
+
 def add_units(xml: bytes) -> bytes:
-    """modelDescription.xml with units on every Real whose description names one."""
+    """modelDescription.xml (FMI 2.0 or 3.0) with units on every real variable whose
+    description names one."""
     root = etree.fromstring(xml, etree.XMLParser(remove_blank_text=True,
                                                  resolve_entities=False))
     units: dict[str, dict[str, int]] = {}
-    for variable in root.iter("ScalarVariable"):
-        real = variable.find("Real")
+    for variable, real in _reals(root):
         text = unit_of(variable.get("description"))
         if real is None or text is None:
             continue
