@@ -41,8 +41,17 @@ class GuardedSlave3(SlaveBase, StatusGuard3, Fmi3Slave):
     _FLOAT, _INTEGER, _BOOLEAN = Float64, Int32, Boolean
     _CAUSALITY, _VARIABILITY, _INITIAL = Fmi3Causality, Fmi3Variability, Fmi3Initial
 
+    #: what pythonfmu3's constructor sets to None on the instance and a slave declares on
+    #: its class (pythonfmu's FMI 2.0 to_xml reads the class's first, pythonfmu3's only the
+    #: instance's)
+    _DECLARED = ("author", "license", "version", "copyright", "description",
+                 "default_experiment")
+
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
+        for name in self._DECLARED:
+            if getattr(type(self), name, None) is not None:
+                setattr(self, name, getattr(type(self), name))
         self.time = 0.0
         self.register_variable(Float64("time", causality=Fmi3Causality.independent,
                                        variability=Fmi3Variability.continuous,

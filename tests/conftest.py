@@ -68,6 +68,7 @@ def paper_ssd(fmu_dir, tmp_path_factory) -> Path:
     (folder / "systems").mkdir()
     shutil.copytree(fmu_dir, folder / "fmus")
     for name in ("paper.ssd", "paper_cplant.ssd", "paper_native.ssd", "paper_native_fmi3.ssd",
+                 "paper_fmi3_python.ssd",
                  "bluerov2.ssv",
                  "remus100.ssv", "realistic.ssd", "realistic_lospid.ssd",
                  "realistic_native.ssd", "realistic_lospid_native.ssd", "paper_lospid.ssd",
@@ -80,12 +81,14 @@ def paper_ssd(fmu_dir, tmp_path_factory) -> Path:
 
 @pytest.fixture(scope="session")
 def lab(tmp_path_factory) -> Path:
-    """A folder with test FMUs: FirstOrder, Faults (guarded), Fatal (plain pythonfmu)."""
+    """A folder with test FMUs: FirstOrder, Faults (guarded), Fatal (plain pythonfmu), and
+    Faults3, the FMI 3.0 edition of Faults (pythonfmu3)."""
     folder = tmp_path_factory.mktemp("lab")
     build_all(folder, (
         FmuSpec("FirstOrder", DATA / "slave_firstorder_for_tests.py", (COMMON,)),
         FmuSpec("Faults", DATA / "slave_faults_for_tests.py", (COMMON,)),
         FmuSpec("Fatal", DATA / "slave_fatal_for_tests.py", (), guarded=False),
+        FmuSpec("Faults3", DATA / "slave_faults_for_tests.py", (COMMON,), fmi_version="3"),
     ))
     return folder
 

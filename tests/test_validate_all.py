@@ -13,10 +13,11 @@ from pathlib import Path
 
 import pytest
 
-from auv_fmi.packaging.build import C_FMUS, FMUS, c_fmu_version, have_c_toolchain
+from auv_fmi.packaging.build import C_FMUS, PYTHON_FMUS, c_fmu_version, have_c_toolchain
 
-NAMES = [spec.identifier for spec in FMUS] + (list(C_FMUS) if have_c_toolchain() else [])
-VERSIONS = {spec.identifier: "2.0" for spec in FMUS} | {
+NAMES = [spec.identifier for spec in PYTHON_FMUS] + (list(C_FMUS) if have_c_toolchain()
+                                                     else [])
+VERSIONS = {spec.identifier: f"{spec.fmi_version}.0" for spec in PYTHON_FMUS} | {
     name: c_fmu_version(name) for name in C_FMUS}
 SCRIPTS = Path(sys.executable).parent  # the console scripts of this environment
 

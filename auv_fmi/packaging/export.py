@@ -141,6 +141,7 @@ def fmi3_script(text: str, identifier: str) -> str:
                          f"'class {identifier[:-1]}(Fmi2Slave):'")
     text = _SLAVE_IMPORT.sub(r"\1.slave3\2", text)
     text = _SLAVE_BASE.sub("GuardedSlave3 as Fmi3Slave", text)
+    text = text.replace('pythonfmu finds "(Fmi2Slave):"', 'pythonfmu3 finds "(Fmi3Slave):"')
     return _SLAVE_CLASS.sub(lambda m: f"class {m.group(1)}3(Fmi3Slave):", text)
 
 
@@ -148,10 +149,12 @@ def bundle(spec: FmuSpec, folder: Path) -> FmuSpec:
     """A copy of ``spec``'s script, packages and files in ``folder``, each package and
     module named with a tag that is a hash of all their content, the imports of them
     rewritten to match (data files keep their names). An FMI 3.0 spec's script is
-    :func:`fmi3_script` of it, named ``<script>_fmi3_<tag>.py`` (the FMI 2.0 edition's
-    is ``<script>_<tag>.py``: both editions in one interpreter keep their own), and
-    shares its packages' names with the FMI 2.0 edition (the same code)."""
+    :func:`fmi3_script` of it, and the FMI version is part of the tag: the two editions
+    of an FMU in one interpreter each import their own modules (a module of the other
+    edition's, from a folder its host may have deleted since, would not do)."""
     digest = hashlib.sha256()
+    if spec.fmi_version != "2":
+        digest.update(f"fmi{spec.fmi_version}\0".encode())
     for name, path in _sources(spec):
         digest.update(name.encode() + b"\0" + path.read_bytes() + b"\0")
     tag = digest.hexdigest()[:8]
@@ -181,7 +184,7 @@ def bundle(spec: FmuSpec, folder: Path) -> FmuSpec:
                     copy(path, target / path.relative_to(package))
         packages.append(target)
     if spec.fmi_version == "3":
-        script = folder / f"{spec.script.stem}_fmi3_{tag}.py"
+        script = folder / f"{spec.script.stem}_{tag}.py"
         text = fmi3_script(spec.script.read_text(encoding="utf-8"), spec.identifier)
         script.write_text(pattern.sub(lambda m: m.group(1) + renamed[m.group(2)], text)
                           if pattern is not None else text, encoding="utf-8")

@@ -4,9 +4,9 @@
 
 import time
 
-from pythonfmu.enums import Fmi2Status
-
+from fmu_common.guard import Status
 from fmu_common.slave import GuardedSlave as Fmi2Slave  # pythonfmu finds "(Fmi2Slave):"
+from fmu_common.validate import ParameterError
 
 
 class Faults(Fmi2Slave):
@@ -17,6 +17,10 @@ class Faults(Fmi2Slave):
         self.add_parameter("fail_at", 1e9, "time of the fault [s]")
         self.add_input("u", 0.0, "ignored input")
         self.add_output("y", 0.0, "time at the end of the step [s]")
+
+    def initialize(self):
+        if self.mode not in (0, 1, 2, 3, 4):
+            raise ParameterError(f"parameter mode = {self.mode:g} is not one of 0, 1, 2, 3, 4")
 
     def step(self, t, h):
         if self.mode == 4 and abs(t - self.fail_at) < 1e-9:
@@ -29,7 +33,7 @@ class Faults(Fmi2Slave):
                 raise ZeroDivisionError("the model divided by zero")
             if self.mode == 3:
                 self.log(f"step at t = {t:.6g} s discarded: the model cannot go on",
-                         Fmi2Status.discard)
+                         Status.discard)
                 return False
         self.y = t + h
         return None
