@@ -637,7 +637,8 @@ def parser() -> argparse.ArgumentParser:
                                              "bundled into the FMU (as pythonfmu's)")
     export.add_argument("--out", default="fmus", help="folder for the FMU (default: fmus)")
     export.add_argument("--fmi-version", choices=("2", "3"), default="2",
-                        help="FMI version (3: not yet, see docs/exporting.md)")
+                        help="FMI version (3: pythonfmu3, for a slave written on "
+                             "fmu_common.slave.GuardedSlave; docs/exporting.md)")
     export.add_argument("--osp", action="store_true",
                         help="also write the OSP model description beside the FMU")
     export.add_argument("--class", dest="class_name", metavar="NAME",

@@ -2,9 +2,11 @@
 libcosim on the same FMUs, and the in-process loops of the pure cores (the paper's and the
 realistic one, auv_fmi.running.cores); the same for the native system
 (systems/paper_native.ssd: the C plant, controller and reference) and the whole
-`auv-fmi run` of both; both systems with crash isolation (master.isolation); the
-realistic loop's C twins and its 400-run Monte Carlo against LOS + PID (docs/realism.md);
-ratios, cost against the horizon, peak memory of a 3600 s run, and where the time goes.
+`auv-fmi run` of both; the paper's system with the FMI 3.0 editions of its pythonfmu FMUs
+(systems/paper_fmi3_python.ssd) against the FMI 2.0 ones; both systems with crash
+isolation (master.isolation); the realistic loop's C twins and its 400-run Monte Carlo
+against LOS + PID (docs/realism.md); ratios, cost against the horizon, peak memory of a
+3600 s run, and where the time goes.
 
 Prints figures only; nothing here is a pass/fail test (timings on a shared machine vary).
 Usage: python benchmarks/bench.py [--repeats 3] [--horizon 300] [--quick]
@@ -31,6 +33,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "benchmarks"))
 SYSTEM = ROOT / "systems" / "paper.ssd"
 NATIVE = ROOT / "systems" / "paper_native.ssd"
+FMI3_PYTHON = ROOT / "systems" / "paper_fmi3_python.ssd"
 REALISTIC_NATIVE = ROOT / "systems" / "realistic_native.ssd"
 BLUEROV2_NATIVE = ROOT / "systems" / "bluerov2_6dof_native.ssd"
 REALISTIC_LOSPID_NATIVE = ROOT / "systems" / "realistic_lospid_native.ssd"
@@ -225,6 +228,9 @@ def main() -> int:
         walls[name[:3]] = wall = measure_wall()
         print(f"{name:34s} {wall:9.2f} {1e6 * wall / steps:9.1f}")
     a, c, d = walls["(a)"], walls["(c)"], walls["(d)"]
+    wall = median_time(master_run("gauss-seidel", args.horizon, FMI3_PYTHON), args.repeats)
+    print(f"{'(t) paper_fmi3_python.ssd':34s} {wall:9.2f} {1e6 * wall / steps:9.1f}   (a) with "
+          f"the FMI 3.0 editions (pythonfmu3): t/a = {wall / a:.2f}")
     wall = median_time(realistic_in_process_run(args.horizon), args.repeats)
     print(f"{'(q) realistic loop, pure cores':34s} {wall:9.2f} {1e6 * wall / steps:9.1f}")
     print(f"\na/d = {a / d:.2f}   (target <= 1.5)")

@@ -224,8 +224,41 @@ def test_a_script_that_cannot_be_exported_is_refused_naming_why(tmp_path):
     assert export(two, tmp_path / "out", class_name="B").name == "B.fmu"
     with pytest.raises(ExportError, match=r"no slave class D \(it has A, B\)"):
         export(two, tmp_path / "out", class_name="D")
-    with pytest.raises(ExportError, match=re.escape("FMI 3.0 editions of pythonfmu slaves")):
+    with pytest.raises(ExportError, match=r"--fmi-version 3 needs a slave written on "
+                                          r"fmu_common\.slave\.GuardedSlave.*export it as "
+                                          r"FMI 2\.0"):
         export(EXAMPLES / "wave.py", tmp_path / "out", fmi_version="3")
+
+
+def test_a_guarded_slave_exports_as_fmi3_too(tmp_path):
+    """The FMI 3.0 edition of a slave on GuardedSlave: pythonfmu3, the bridge, a
+    validating description, the same results as the FMI 2.0 export."""
+    from fmpy.fmi3 import FMU3Slave
+
+    script = DATA.parent / "slave_firstorder_for_tests.py"
+    three = export(script, tmp_path / "out", fmi_version="3")
+    two = export(script, tmp_path / "out")
+    assert (three.name, two.name) == ("FirstOrder3.fmu", "FirstOrder.fmu")
+    assert validate_fmu(str(three)) == []
+    description = read_model_description(str(three))
+    assert description.fmiVersion == "3.0"
+    with zipfile.ZipFile(three) as archive:
+        assert "binaries/x86_64-linux/pythonfmu-export.so" in archive.namelist()
+    inputs = np.array([(0.0, 1.0)], dtype=[("time", float), ("u", float)])
+    results = [fmpy.simulate_fmu(str(fmu), stop_time=2.0, output_interval=0.1,
+                                 start_values={"a": 2.0}, input=inputs, output=["y"])
+               for fmu in (three, two)]
+    assert results[0]["y"][-1] == results[1]["y"][-1] == pytest.approx(0.5 * (1 - math.exp(-4)))
+    folder = fmpy.extract(str(three), str(tmp_path / "first3"))
+    slave = FMU3Slave(guid=description.guid, unzipDirectory=folder,
+                      modelIdentifier="FirstOrder3", instanceName="bad")
+    slave.instantiate()
+    slave.setFloat64([v.valueReference for v in description.modelVariables
+                      if v.name == "a"], [-1.0])
+    slave.enterInitializationMode()
+    with pytest.raises(Exception, match="fmi3ExitInitializationMode failed with status 3"):
+        slave.exitInitializationMode()
+    slave.freeInstance()
 
 
 def test_the_command_line_exports_and_refuses(tmp_path):

@@ -535,27 +535,34 @@ def export(script: Path, out: Path, project_files: tuple[Path, ...] = (),
     """``auv-fmi export``: the slave class of ``script`` as an FMU in ``out``, with
     ``project_files`` (folders or files) bundled, packaged as the project's own FMUs are
     (:func:`export_slave`); FMU state if the slave saves its own or ``state`` says its
-    registered variables are all of it. Return the FMU's path."""
-    if str(fmi_version) != "2":
-        raise ExportError("--fmi-version 3: the FMI 3.0 editions of pythonfmu slaves "
-                          "(pythonfmu3) are not built by this project yet; export as FMI "
-                          "2.0 (docs/exporting.md)")
+    registered variables are all of it. ``fmi_version`` "3": the FMI 3.0 edition
+    (pythonfmu3, named after the class with "3" appended) of a slave written on
+    fmu_common.slave.GuardedSlave. Return the FMU's path."""
+    fmi_version = str(fmi_version)
+    if fmi_version not in ("2", "3"):
+        raise ExportError(f"--fmi-version {fmi_version}: 2 or 3")
     script = Path(script)
     project_files = _flattened(script, tuple(Path(p) for p in project_files))
     slave = inspect_slave(script, project_files, class_name)
+    if fmi_version == "3" and not slave.guarded:
+        raise ExportError(f"{script}: --fmi-version 3 needs a slave written on "
+                          "fmu_common.slave.GuardedSlave (its helpers register the variables "
+                          f"in either FMI version); {slave.name} registers pythonfmu's own "
+                          "FMI 2.0 variables: export it as FMI 2.0 (docs/exporting.md)")
     with tempfile.TemporaryDirectory(prefix="auv_fmi_export_") as folder:
         work = Path(folder)
         if slave.guarded:  # a GuardedSlave: built as the project's own FMUs are
             common = () if COMMON.resolve() in {p.resolve() for p in project_files} \
                 else (COMMON,)
-            spec = FmuSpec(slave.model_name, script, (*project_files, *common))
+            spec = FmuSpec(slave.model_name + ("3" if fmi_version == "3" else ""), script,
+                           (*project_files, *common), fmi_version=fmi_version)
         else:
             source = work / "source"
             source.mkdir()
             module = shutil.copy2(script, source / f"{script.stem}.py")
             wrapper = guard_script(slave, script.stem, source)
             spec = FmuSpec(slave.model_name, wrapper, (Path(module), *project_files, COMMON))
-        bridge = compile_bridge(work)
+        bridge = compile_bridge(work, fmi_version)
         # a user's descriptions need not end in the project's units in brackets
         return export_slave(spec, Path(out), bridge, work / "build",
                             state=slave.own_state or state, osp=osp, units=slave.guarded)
