@@ -279,7 +279,8 @@ def test_every_system_in_systems_runs_in_c_or_says_why_not(paper_ssd, monkeypatc
     assert in_c == {"paper_native.ssd", "paper_native_fmi3.ssd", "realistic_native.ssd",
                     "realistic_lospid_native.ssd", *(f"{n}_native.ssd" for n in six_dof)}
     assert in_python == {"paper.ssd", "paper_cplant.ssd", "paper_lospid.ssd",
-                         "paper_fmi3.ssd", "realistic.ssd", "realistic_lospid.ssd",
+                         "paper_fmi3.ssd", "paper_fmi3_python.ssd", "realistic.ssd",
+                         "realistic_lospid.ssd",
                          *(f"{n}.ssd" for n in six_dof)}
 
 
