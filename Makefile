@@ -14,7 +14,11 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet -e ".[test]"
 	touch $(STAMP)
 
+# The project's modules compiled to bytecode beside them, as pip does for an installed
+# package but not for an editable one: with PYTHONDONTWRITEBYTECODE set (CI machines), each
+# auv-fmi command would otherwise compile them again at start-up (make bench row (s)).
 fmus: $(STAMP)
+	$(BIN)/python -m compileall -q auv_fmi master >/dev/null
 	$(BIN)/auv-fmi build --out fmus
 
 demo: fmus

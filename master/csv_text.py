@@ -17,6 +17,7 @@ import numpy as np
 import orjson
 
 _NUMPY = orjson.OPT_SERIALIZE_NUMPY
+_COMMA, _NEWLINE = ord(","), ord("\n")
 
 
 def cell(value: object) -> str:
@@ -39,11 +40,22 @@ def line(values: list) -> str:
     return text[1:-1].decode()
 
 
-def rows_text(rows: np.ndarray) -> bytes:
-    """Rows of a (n, columns) float64 array as CSV lines, each ending in a newline."""
+def rows_text(rows: np.ndarray) -> bytes | bytearray:
+    """Rows of a (n, columns) float64 array as CSV lines, each ending in a newline.
+
+    The values are written as one flat JSON list, "[v,v,...]" (orjson), and every
+    ``columns``-th comma becomes the newline that ends a row, in place: the text keeps
+    its length, where replacing the "],[" between the rows of a nested list would copy
+    it twice over (that took as long as the formatting itself)."""
     rows = np.ascontiguousarray(rows, dtype=np.float64)
     if rows.size == 0:
         return b""
     if not np.isfinite(rows).all():
         return "".join(line(row) + "\n" for row in rows.tolist()).encode()
-    return orjson.dumps(rows, option=_NUMPY)[2:-2].replace(b"],[", b"\n") + b"\n"
+    text = bytearray(orjson.dumps(rows.reshape(-1), option=_NUMPY))
+    characters = np.frombuffer(text, dtype=np.uint8)
+    characters[np.flatnonzero(characters == _COMMA)[rows.shape[1] - 1::rows.shape[1]]] = _NEWLINE
+    del characters  # the view, before the text is resized
+    text[-1] = _NEWLINE  # the closing "]"
+    del text[0]  # the opening "[" (O(1) for a bytearray)
+    return text

@@ -12,8 +12,6 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
-from fmpy import extract
-
 from master import hotloop
 from master.errors import ConfigurationError, Interrupted, SimulationError, SystemFileError
 from master.inputs import InputSeries
@@ -151,9 +149,29 @@ class StopOnInterrupt:
         return False
 
 
+def unpack_fmu(fmu: Path, folder: Path) -> Path:
+    """Unpack of ``fmu`` into ``folder`` what a co-simulation of it uses: its
+    modelDescription.xml, resources/ (the only files an FMU may read at run time, FMI 2.0
+    section 2.1.4 and FMI 3.0 section 2.2.6) and the binaries of this platform, in FMI
+    2.0's and 3.0's names; not the sources, the documentation or other platforms'
+    binaries (a C FMU's sources and its Windows and ARM libraries took most of the time
+    of unpacking it). ``folder``, or a SystemFileError naming the FMU."""
+    import zipfile
+
+    wanted = ("resources/", f"binaries/{fmpy_platform()}/", f"binaries/{_platform_tuple()}/")
+    try:
+        with zipfile.ZipFile(fmu) as archive:
+            archive.extractall(folder, [n for n in archive.namelist()
+                                        if n == "modelDescription.xml" or n.startswith(wanted)])
+    except (OSError, zipfile.BadZipFile) as error:
+        raise SystemFileError(f"FMU {fmu}: cannot be unpacked: {error}") from None
+    return folder
+
+
 def unpack(checked: CheckedSystem, workdir: Path) -> dict[str, Path]:
-    """Unpack every component's FMU under ``workdir``; the folder of each."""
-    return {name: Path(extract(str(component.fmu), unzipdir=str(workdir / name)))
+    """Unpack every component's FMU under ``workdir`` (:func:`unpack_fmu`); the folder of
+    each."""
+    return {name: unpack_fmu(component.fmu, workdir / name)
             for name, component in checked.system.components.items()}
 
 
@@ -180,16 +198,19 @@ def load_slaves(checked: CheckedSystem, workdir: Path,
                 slave.terminate_and_free()
             raise SystemFileError(f"component {name}: FMU {component.fmu}: cannot load its "
                                   f"binary for {fmpy_platform()}: {error} (its binaries: "
-                                  f"{', '.join(platforms(Path(unzipped))) or 'none'})"
+                                  f"{', '.join(platforms(component.fmu)) or 'none'})"
                                   ) from None
     return slaves
 
 
-def platforms(unzipped: Path) -> list[str]:
-    """The platforms an unpacked FMU has binaries for."""
-    folder = unzipped / "binaries"
-    return sorted(p.name for p in folder.iterdir() if p.is_dir() and any(p.iterdir())) \
-        if folder.is_dir() else []
+def platforms(fmu: Path) -> list[str]:
+    """The platforms ``fmu`` has binaries for (its binaries/ folders that hold a file)."""
+    import zipfile
+
+    with zipfile.ZipFile(fmu) as archive:
+        return sorted({n.split("/")[1] for n in archive.namelist()
+                       if n.startswith("binaries/") and n.count("/") >= 2 and
+                       not n.endswith("/")})
 
 
 def fmpy_platform() -> str:
@@ -197,6 +218,13 @@ def fmpy_platform() -> str:
     import fmpy
 
     return fmpy.platform
+
+
+def _platform_tuple() -> str:
+    """This machine's platform in FMI 3.0's naming, e.g. x86_64-linux."""
+    import fmpy
+
+    return fmpy.platform_tuple
 
 
 class Simulation:
