@@ -259,9 +259,23 @@ INSTANCE_ONLY(EnterStepMode)
 FORWARD(GetOutputDerivatives, (fmi3Instance c, const fmi3ValueReference vr[], size_t nvr,
                                const fmi3Int32 orders[], fmi3Float64 v[], size_t n),
         (c, vr, nvr, orders, v, n))
-FORWARD(DoStep, (fmi3Instance c, fmi3Float64 t, fmi3Float64 h, fmi3Boolean noSetPrior,
-                 fmi3Boolean *eventHandlingNeeded, fmi3Boolean *terminate,
-                 fmi3Boolean *earlyReturn, fmi3Float64 *lastSuccessfulTime),
-        (c, t, h, noSetPrior, eventHandlingNeeded, terminate, earlyReturn, lastSuccessfulTime))
+
+/* fmi3DoStep's four outputs are the FMU's to set (FMI 3.0, section 4.2.1). pythonfmu3 0.3.4
+ * sets only terminateSimulation, and only when do_step returns a result with it: a host
+ * would read the other three (and that one after a plain True) from its own
+ * uninitialised memory, as valgrind showed in the plain C loop. They are set here first:
+ * no event, no termination, no early return, the step done to t + h. */
+fmi3Status fmi3DoStep(fmi3Instance c, fmi3Float64 t, fmi3Float64 h, fmi3Boolean noSetPrior,
+                      fmi3Boolean *eventHandlingNeeded, fmi3Boolean *terminate,
+                      fmi3Boolean *earlyReturn, fmi3Float64 *lastSuccessfulTime)
+{
+    if (p_DoStep == NULL) return fmi3Error;
+    if (eventHandlingNeeded != NULL) *eventHandlingNeeded = fmi3False;
+    if (terminate != NULL) *terminate = fmi3False;
+    if (earlyReturn != NULL) *earlyReturn = fmi3False;
+    if (lastSuccessfulTime != NULL) *lastSuccessfulTime = t + h;
+    return p_DoStep(c, t, h, noSetPrior, eventHandlingNeeded, terminate, earlyReturn,
+                    lastSuccessfulTime);
+}
 FORWARD(ActivateModelPartition, (fmi3Instance c, fmi3ValueReference clock, fmi3Float64 t),
         (c, clock, t))

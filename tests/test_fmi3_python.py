@@ -8,6 +8,7 @@ is in tests/test_fmu_state.py, their validation by fmutool in tests/test_validat
 from __future__ import annotations
 
 import re
+import shutil
 import subprocess
 from pathlib import Path
 
@@ -179,3 +180,45 @@ def test_the_plain_c_loop_runs_them_without_python_in_the_host(paper_ssd, tmp_pa
     reference = simulate(paper_ssd, stop_time=2.0)
     assert len(values) == len(names) > 40
     assert values == [float(reference[name][-1]) for name in names]
+
+
+def test_the_bridge_sets_the_step_outputs_pythonfmu3_leaves(lab, tmp_path):
+    """fmi3DoStep's outputs are the FMU's to set; pythonfmu3 sets only
+    terminateSimulation, and only from a step result: the bridge sets all four."""
+    from ctypes import byref
+
+    from fmpy.fmi3 import fmi3Boolean, fmi3Float64, fmi3True
+
+    slave, _, _ = faults3(lab, tmp_path)
+    slave.enterInitializationMode(startTime=0.0)
+    slave.exitInitializationMode()
+    flags = [fmi3Boolean(True) for _ in range(3)]  # what a host's memory may hold
+    reached = fmi3Float64(-1.0)
+    slave.fmi3DoStep(slave.component, 0.0, 0.01, fmi3True, *map(byref, flags), byref(reached))
+    assert [flag.value for flag in flags] == [False, False, False]
+    assert reached.value == 0.01
+    slave.terminate()
+    slave.freeInstance()
+
+
+@pytest.mark.skipif(shutil.which("valgrind") is None, reason="valgrind is not installed")
+def test_valgrind_finds_nothing_in_the_plain_c_loop(paper_ssd, tmp_path, capsys):
+    """The three editions, Python started by the FMI 3.0 bridge, 0.2 s of the paper's
+    loop under valgrind memcheck: no error (the known loader false positive suppressed),
+    no definite leak, a clean exit."""
+    from auv_fmi.runners.native import compile_host, minimal_environment
+    from auv_fmi.runners.platforms import SOURCE, loop_arguments
+
+    host = compile_host(tmp_path / "loop_host", source=SOURCE)
+    arguments, _ = loop_arguments(paper_ssd.with_name("paper_fmi3_python.ssd"), "linux64",
+                                  0.2, tmp_path / "unpacked")
+    done = subprocess.run(["valgrind", "--error-exitcode=9", "--leak-check=full",
+                           "--errors-for-leak-kinds=definite",
+                           f"--suppressions={DATA / 'valgrind.supp'}", str(host), *arguments],
+                          capture_output=True, text=True, timeout=900,
+                          env=minimal_environment(tmp_path))
+    summary = re.search(r"ERROR SUMMARY: [^\n]*", done.stderr).group(0)
+    with capsys.disabled():
+        print(f"\npaper_fmi3_python.ssd (0.2 s) under valgrind: {summary}")
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert summary.startswith("ERROR SUMMARY: 0 errors")

@@ -274,8 +274,9 @@ int main(int argc, char **argv)
             const double h = (double)((k + f->every) * step_ns) / 1e9 - t;
             pass(fmus, links, n_links, i);
             if (f->fmi3) {
-                fmi3Boolean event, terminate, early;
-                fmi3Float64 reached;
+                /* the FMU's to set; not every FMU does (pythonfmu3 0.3.4 sets one) */
+                fmi3Boolean event = fmi3False, terminate = fmi3False, early = fmi3False;
+                fmi3Float64 reached = t + h;
                 check(f->DoStep3(f->c, t, h, fmi3True, &event, &terminate, &early, &reached),
                       "fmi3DoStep", i);
                 if (terminate || early) {
