@@ -274,3 +274,32 @@ def test_check_native_command(fmu_dir, tmp_path):
     missing = auv_fmi("check-native", str(tmp_path / "none.fmu"), cwd=tmp_path)
     assert missing.returncode == 1
     assert f"{tmp_path / 'none.fmu'}: no such FMU" in missing.stderr
+
+
+@pytest.mark.parametrize("identifier", ["ARCController3", "ARCControllerC3"])
+def test_check_native_runs_an_fmi3_fmu_in_the_plain_c_loop(fmu_dir, tmp_path, identifier):
+    """FMI 3.0 FMUs (the pythonfmu3 editions and the C ones) in the loop host, which
+    hosts FMI 3.0, instead of failing in the FMI 2.0 host."""
+    if identifier.endswith("C3") and not have_c_toolchain():
+        pytest.skip("no C compiler and cmake: no C FMUs")
+    done = auv_fmi("check-native", str(fmu_dir / f"{identifier}.fmu"), "--steps", "100",
+                   cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert "loads, runs and exits cleanly in a native host" in done.stdout
+    assert "us_per_step" in done.stdout  # the loop host's report
+
+
+def test_an_fmi3_edition_names_a_missing_libpython_with_its_variable(fmu_dir, tmp_path):
+    """The FMI 3.0 bridge reports what python_host.c found through the host's FMI 3.0
+    logger, and fmi3InstantiateCoSimulation returns NULL."""
+    from auv_fmi.runners.platforms import SOURCE, loop_arguments
+
+    loop = compile_host(tmp_path / "loop_host", source=SOURCE)
+    arguments, _ = loop_arguments(fmu_dir / "AUVPlant3.fmu", "linux64", 0.1, tmp_path)
+    env = minimal_environment(tmp_path, AUV_FMI_LIBPYTHON="/nowhere/libpython3.11.so.1.0")
+    done = subprocess.run([str(loop), *arguments], capture_output=True, text=True,
+                          timeout=300, env=env)
+    assert done.returncode == 1
+    assert "cannot load libpython" in done.stderr
+    assert "/nowhere/libpython3.11.so.1.0 (AUV_FMI_LIBPYTHON)" in done.stderr
+    assert "did not instantiate" in done.stderr

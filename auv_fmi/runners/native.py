@@ -157,13 +157,41 @@ def plain_pythonfmu(fmu: Path) -> bool:
         "resources/python_host.cfg" not in names
 
 
+def _fmi_version(fmu: Path) -> str | None:
+    """The fmiVersion of ``fmu``'s description, None if it cannot be read."""
+    try:
+        return read_model_description(str(fmu), validate=False).fmiVersion
+    except Exception:
+        return None
+
+
+def _check_native3(fmu: Path, steps: int, step: float, timeout: float
+                   ) -> subprocess.CompletedProcess:
+    """check_native for an FMI 3.0 FMU: the plain C loop of auv_fmi/runners/loop_host.c
+    (an FMI 2.0 and 3.0 host: instantiate, initialise, ``steps`` steps at the FMU's
+    DefaultExperiment step, inputs at their starts, terminate, free, exit), one instance,
+    the same minimal environment."""
+    from auv_fmi.runners.platforms import SOURCE, loop_arguments
+
+    with tempfile.TemporaryDirectory(prefix="auv_fmi_native_") as folder:
+        work = Path(folder)
+        host = compile_host(work / "loop_host", source=SOURCE)
+        arguments, _ = loop_arguments(fmu, "linux64", steps * step, work)
+        extra = {name: os.environ[name] for name in PASSED_THROUGH if name in os.environ}
+        return subprocess.run([str(host), *arguments], env=minimal_environment(work, **extra),
+                              capture_output=True, text=True, timeout=timeout)
+
+
 def check_native(fmu: Path, steps: int = 1000, step: float = 0.01, instances: int = 2,
                  timeout: float = 600) -> subprocess.CompletedProcess:
     """Unzip ``fmu``, then instantiate, initialise, step, terminate and free it in the
     native host with a minimal environment (the AUV_FMI_* variables of this process
-    passed through); the host's exit code, output and the FMU's log."""
+    passed through); the host's exit code, output and the FMU's log. An FMI 3.0 FMU runs
+    in the plain C loop instead (:func:`_check_native3`: one instance)."""
     if not fmu.is_file():
         raise NativeHostError(f"{fmu}: no such FMU")
+    if _fmi_version(fmu) == "3.0":
+        return _check_native3(fmu, steps, step, timeout)
     with tempfile.TemporaryDirectory(prefix="auv_fmi_native_") as folder:
         work = Path(folder)
         host = compile_host(work / "fmi2_host")
