@@ -145,3 +145,28 @@ def test_real_time_is_refused_in_process_and_for_a_bad_factor(lab):
     assert done.returncode == 2 and "must be a finite number >= 0" in done.stderr
     done = auv_fmi("run", "--in-process", "--real-time", "--out", "r2", cwd=lab)
     assert done.returncode == 2 and "drop --in-process" in done.stderr
+
+
+def test_the_python_api_passes_real_time_on_to_the_pacer(paper_ssd, monkeypatch):
+    """auv_fmi.simulate(real_time=...): the factor reaches the run's pacer, which paces
+    every step (on a fake clock here, so the test does not depend on the machine)."""
+    import auv_fmi
+    import master.runner
+
+    made: list[tuple[Pacer, FakeClock]] = []
+
+    def fake_pacer(factor: float) -> Pacer:
+        clock = FakeClock()
+        made.append((Pacer(factor, clock, clock.sleep), clock))
+        return made[-1][0]
+
+    monkeypatch.setattr(master.runner, "Pacer", fake_pacer)
+    table = auv_fmi.simulate(paper_ssd.with_name("paper_native.ssd"), stop_time=0.5,
+                             real_time=25.0)
+    assert len(table) == 51
+    ((pacer, clock),) = made
+    assert pacer.factor == 25.0 and pacer.steps == 50
+    assert clock.now - 100.0 == pytest.approx(0.5 / 25.0, abs=1e-9)  # slept to 0.02 s
+    made.clear()
+    auv_fmi.simulate(paper_ssd.with_name("paper_native.ssd"), stop_time=0.1)
+    assert made == []  # no pacing asked, none in the file
