@@ -10,6 +10,7 @@ from __future__ import annotations
 import re
 import shutil
 import subprocess
+import zipfile
 from pathlib import Path
 
 import pytest
@@ -47,6 +48,12 @@ def test_the_edition_describes_the_fmi2_variables_with_references_plus_one(fmu_d
         [u.variable.valueReference + 1 for u in two.outputs]
     assert three.defaultExperiment.stepSize == two.defaultExperiment.stepSize
     assert three.coSimulation.canGetAndSetFMUstate and three.coSimulation.canSerializeFMUstate
+    config = {}
+    for fmu in (edition, EDITIONS[edition]):  # the Python a native host starts for it
+        with zipfile.ZipFile(fmu_dir / f"{fmu}.fmu") as archive:
+            text = archive.read("resources/python_host.cfg").decode()
+        config[fmu] = [line for line in text.splitlines() if line.startswith("requires=")]
+    assert config[edition] == config[EDITIONS[edition]]
 
 
 def test_the_edition_is_the_slave_script_with_its_fmi_version_renamed():

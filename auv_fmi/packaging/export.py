@@ -233,10 +233,11 @@ def compile_bridge(workdir: Path, fmi_version: str = "2") -> Path | None:
 
 
 def third_party_imports(spec: FmuSpec) -> list[str]:
-    """The top-level modules outside the standard library, pythonfmu and the FMU's own
-    packages and modules that the slave script imports (numpy for the controllers),
-    found by importing it in a child process."""
-    own = {_module_name(package) for package in spec.packages} - {None} | {"pythonfmu"}
+    """The top-level modules outside the standard library, pythonfmu, pythonfmu3 (each
+    FMU carries its own) and the FMU's own packages and modules that the slave script
+    imports (numpy for the controllers), found by importing it in a child process."""
+    own = {_module_name(package) for package in spec.packages} - {None} | \
+        set(PYTHONFMU.values())
     folders = sorted({str(p.parent) for p in spec.packages} | {str(spec.script.parent)})
     probe = (
         "import sys, runpy\n"
