@@ -162,12 +162,15 @@ def bundle(spec: FmuSpec, folder: Path) -> FmuSpec:
     pattern = re.compile(r"^(\s*(?:from|import)\s+)(" + "|".join(map(re.escape, renamed)) +
                          r")\b", re.MULTILINE) if renamed else None
 
+    def imports(text: str) -> str:
+        """``text`` with its imports of the bundled packages and modules renamed."""
+        return pattern.sub(lambda m: m.group(1) + renamed[m.group(2)], text) \
+            if pattern is not None else text
+
     def copy(source: Path, target: Path) -> None:
         target.parent.mkdir(parents=True, exist_ok=True)
         if source.suffix == ".py" and pattern is not None:
-            text = source.read_text(encoding="utf-8")
-            target.write_text(pattern.sub(lambda m: m.group(1) + renamed[m.group(2)], text),
-                              encoding="utf-8")
+            target.write_text(imports(source.read_text(encoding="utf-8")), encoding="utf-8")
         else:
             shutil.copy2(source, target)
 
@@ -183,13 +186,11 @@ def bundle(spec: FmuSpec, folder: Path) -> FmuSpec:
                 if path.is_file() and "__pycache__" not in path.parts:
                     copy(path, target / path.relative_to(package))
         packages.append(target)
+    script = folder / f"{spec.script.stem}_{tag}.py"
     if spec.fmi_version == "3":
-        script = folder / f"{spec.script.stem}_{tag}.py"
         text = fmi3_script(spec.script.read_text(encoding="utf-8"), spec.identifier)
-        script.write_text(pattern.sub(lambda m: m.group(1) + renamed[m.group(2)], text)
-                          if pattern is not None else text, encoding="utf-8")
+        script.write_text(imports(text), encoding="utf-8")
     else:
-        script = folder / f"{spec.script.stem}_{tag}.py"
         copy(spec.script, script)
     return FmuSpec(spec.identifier, script, tuple(packages), spec.guarded, spec.fmi_version)
 
