@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
+
 from auv_fmi.packaging import build
 from auv_fmi.packaging.build import (
     C_FMUS,
@@ -79,3 +81,26 @@ def test_the_checkout_fmus_are_used_only_when_current(fmu_dir):
     checkout = Path(build.ROOT) / "fmus"
     assert (fmu_dir == checkout) == is_current(checkout)
     assert is_current(fmu_dir)
+
+
+@pytest.mark.parametrize("version", ["2", "3"])
+def test_build_fmi_version_builds_that_edition_only(tmp_path, monkeypatch, capsys, version):
+    """``auv-fmi build --fmi-version N``: the pythonfmu FMUs of that version and the C
+    FMUs of that version, not a full build (no digest)."""
+    from auv_fmi import cli
+
+    asked = []
+
+    def fake_build_all(out, specs, status_bridge, c_fmus):
+        asked.append((out, specs, status_bridge, c_fmus))
+        return [out / f"{spec.identifier}.fmu" for spec in specs]
+
+    monkeypatch.setattr(build, "build_all", fake_build_all)
+    assert cli.main(["build", "--fmi-version", version, "--out", str(tmp_path)]) == 0
+    ((out, specs, bridge, c_fmus),) = asked
+    assert out == tmp_path and bridge is True
+    assert specs == (build.FMUS if version == "2" else build.FMUS3)
+    assert {spec.fmi_version for spec in specs} == {version}
+    assert set(c_fmus) == {name for name in build.C_FMUS
+                           if build.c_fmu_version(name) == f"{version}.0"}
+    assert f"built {tmp_path / specs[0].identifier}.fmu" in capsys.readouterr().out
