@@ -150,10 +150,13 @@ def test_auv_fmi_run_hang_with_call_timeout(crasher):
 
 @pytest.mark.parametrize("mode", [1, 2, 3, 4, 5])
 def test_a_sweep_keeps_every_run_that_does_not_crash(crasher, mode):
-    """6 runs, gain in [1, 2] with seed 5: 3 of them above 1.5 crash or hang."""
+    """6 runs, gain in [1, 2] with seed 5: 3 of them above 1.5 crash or hang. The call
+    time-out is 3 s: with 1 s, a run at gain 1.38 was once reported crashed in a full
+    suite from a fresh clone, the machine's two cores shared with a valgrind test and the
+    two dask workers (its error is shown below now, should it happen again)."""
     ssd = _system(crasher, f"sweep{mode}", mode)
     sweep = plan([ssd], [parse_variation("crasher.gain=1:2")], 6, seed=5,
-                 settings=RunSettings(call_timeout=1.0))
+                 settings=RunSettings(call_timeout=3.0))
     with cluster(2, None) as client:
         rows = ordered(sweep, list(execute(sweep, client, final_values)))
     crashed = [r for r in rows if r["crasher.gain"] > 1.5]
@@ -167,7 +170,7 @@ def test_a_sweep_keeps_every_run_that_does_not_crash(crasher, mode):
             assert 0.49 / r["crasher.gain"] <= at <= 0.49 / r["crasher.gain"] + 0.01 + 1e-9
             assert "fmi2DoStep" in r["error"] and "dask" not in r["error"]
         else:
-            assert r["status"] == "ok", r
+            assert r["status"] == "ok", r.get("error")
             assert r["final_crasher.level"] == pytest.approx(r["crasher.gain"] * 0.5)
 
 
