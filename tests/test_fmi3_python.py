@@ -18,7 +18,15 @@ from fmpy import extract, read_model_description
 from fmpy.fmi3 import FMU3Slave
 from fmpy.validation import validate_fmu
 
-from auv_fmi.packaging.build import COMMON, FMUS, FMUS3, ROOT, FmuSpec, build_all
+from auv_fmi.packaging.build import (
+    COMMON,
+    FMUS,
+    FMUS3,
+    ROOT,
+    FmuSpec,
+    build_all,
+    with_python_fmi3_editions,
+)
 from auv_fmi.packaging.export import BuildError, fmi3_script
 from master import simulate
 from master.errors import MasterError
@@ -71,9 +79,7 @@ def test_paper_fmi3_python_is_paper_with_the_editions():
     def body(text: str) -> str:
         return re.sub(r"<!--.*?-->", "", text, count=1, flags=re.DOTALL)
 
-    paper = (ROOT / "systems" / "paper.ssd").read_text()
-    for name in ("HelixReference", "ARCController", "AUVPlant"):
-        paper = paper.replace(f'"../fmus/{name}.fmu"', f'"../fmus/{name}3.fmu"')
+    paper = with_python_fmi3_editions((ROOT / "systems" / "paper.ssd").read_text())
     ours = (ROOT / "systems" / "paper_fmi3_python.ssd").read_text()
     assert ours.count('3.fmu"') == 3
     assert body(ours) == body(paper).replace('name="paper"', 'name="paper_fmi3_python"')
@@ -84,6 +90,19 @@ def test_paper_fmi3_python_equals_paper_bit_for_bit(paper_ssd):
     ours = simulate(paper_ssd.with_name("paper_fmi3_python.ssd"), stop_time=300.0)
     reference = simulate(paper_ssd, stop_time=300.0)
     assert len(ours.time) == 30001 and ours.names == reference.names
+    assert ours.table.tobytes() == reference.table.tobytes()
+
+
+def test_the_realistic_loop_with_the_editions_equals_the_fmi2_one(paper_ssd):
+    """systems/realistic.ssd with its seven pythonfmu FMUs' FMI 3.0 editions, 20 s:
+    multi-rate, Int32 seeds and Boolean switches set from the system, bit for bit."""
+    systems = paper_ssd.parent
+    text = with_python_fmi3_editions((systems / "realistic.ssd").read_text())
+    assert text.count('3.fmu"') == 7
+    (systems / "realistic_fmi3_python_20s.ssd").write_text(text)
+    ours = simulate(systems / "realistic_fmi3_python_20s.ssd", stop_time=20.0)
+    reference = simulate(systems / "realistic.ssd", stop_time=20.0)
+    assert len(ours.time) == 2001 and ours.names == reference.names
     assert ours.table.tobytes() == reference.table.tobytes()
 
 

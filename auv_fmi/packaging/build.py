@@ -59,6 +59,7 @@ __all__ = [
     "build_c_fmu",
     "build_edition",
     "bundle",
+    "with_python_fmi3_editions",
 ]
 FMUS = (
     FmuSpec("AUVPlant", ROOT / "plant_fmu" / "slave_auvplant.py", (ROOT / "plant_fmu", COMMON)),
@@ -138,6 +139,14 @@ def with_fmi3_editions(ssd: str) -> str:
     replaced by its FMI 3.0 edition (:data:`FMI3_EDITIONS`)."""
     for edition, name in FMI3_EDITIONS.items():
         ssd = ssd.replace(f'"../fmus/{name}.fmu"', f'"../fmus/{edition}.fmu"')
+    return ssd
+
+
+def with_python_fmi3_editions(ssd: str) -> str:
+    """The text ``ssd`` of a system file with each pythonfmu FMU it takes from ../fmus/
+    replaced by its FMI 3.0 edition (:data:`FMUS3`)."""
+    for two, three in zip(FMUS, FMUS3):
+        ssd = ssd.replace(f'"../fmus/{two.identifier}.fmu"', f'"../fmus/{three.identifier}.fmu"')
     return ssd
 
 
