@@ -177,6 +177,17 @@ def test_an_interrupted_sweep_keeps_the_runs_it_finished(paper_ssd, tmp_path):
     assert len(rows) < 6 and all(r["status"] == "ok" for r in rows)
 
 
+def test_two_local_clusters_at_once_do_not_compete_for_a_port():
+    """Two sweeps at once (or beside a user's own dask cluster): neither asks for 8787."""
+    import warnings
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        with cluster(1, None) as first, cluster(1, None) as second:
+            assert [first.submit(abs, -2).result(), second.submit(abs, -3).result()] == [2, 3]
+    assert not [w for w in caught if "already in use" in str(w.message)]
+
+
 def test_an_existing_cluster_is_used_through_its_scheduler_address(paper_ssd, tmp_path):
     """The FMUs travel inside the broadcast .ssp archive: the workers (started here, with
     their own working folder) need no access to the system's files."""

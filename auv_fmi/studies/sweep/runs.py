@@ -177,13 +177,17 @@ def archive_of(system: str | Path, folder: Path) -> bytes:
 def cluster(workers: int | None, scheduler: str | None) -> Iterator[Client]:
     """A client of the cluster at ``scheduler``, or of a new local cluster of ``workers``
     single-threaded worker processes (pythonfmu FMUs share the worker's interpreter, so
-    threads would serialise on its GIL); a local cluster is shut down afterwards."""
+    threads would serialise on its GIL); a local cluster is shut down afterwards. Its
+    scheduler has no dashboard and binds its HTTP routes (health, metrics) to a free
+    port: on dask's 8787 a second sweep, or a user's own cluster, would warn that the
+    port is taken."""
     if scheduler:
         with Client(scheduler) as client:
             yield client
         return
     with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                      dashboard_address=None, silence_logs=logging.ERROR) as local, \
+                      dashboard_address=None, scheduler_kwargs={"dashboard_address": ":0"},
+                      silence_logs=logging.ERROR) as local, \
             Client(local) as client:
         yield client
 
