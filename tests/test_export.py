@@ -271,6 +271,19 @@ def test_the_command_line_exports_and_refuses(tmp_path):
     assert done.stderr.strip() == f"auv-fmi export: {tmp_path / 'missing.py'}: no such file"
 
 
+def test_relative_paths_are_the_callers_not_the_projects(tmp_path):
+    """A user exports from their own folder with relative paths: the FMU lands there
+    (pythonfmu runs in the project's folder, where a relative path used to point)."""
+    shutil.copy(DATA / "smoothed.py", tmp_path)
+    shutil.copy(DATA / "lowpass_gain.py", tmp_path)
+    done = auv_fmi("export", "smoothed.py", "--project-files", "lowpass_gain.py",
+                   "--out", "built", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == f"exported {Path('built') / 'Smoothed.fmu'}"
+    assert (tmp_path / "built" / "Smoothed.fmu").is_file()
+    assert not (Path(__file__).resolve().parent.parent / "built").exists()
+
+
 def test_check_native_says_what_fixes_a_plain_pythonfmu_fmu(exported, tmp_path):
     plain = subprocess.run([sys.executable, "-m", "pythonfmu", "build", "-f",
                             str(EXAMPLES / "wave.py"), "-d", str(tmp_path)],

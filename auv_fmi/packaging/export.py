@@ -197,10 +197,13 @@ def bundle(spec: FmuSpec, folder: Path) -> FmuSpec:
 
 def build_pythonfmu(spec: FmuSpec, out: Path, options: tuple[str, ...] = ()) -> Path:
     """Run ``pythonfmu build`` (``pythonfmu3 build`` for FMI 3.0) for ``spec`` into
-    ``out``; return the FMU path."""
+    ``out``; return the FMU path. pythonfmu runs in the project's folder (its packages
+    importable there), so every path it is given is absolute: a relative ``out`` or script
+    is the caller's."""
     out.mkdir(parents=True, exist_ok=True)
-    command = [sys.executable, "-m", PYTHONFMU[spec.fmi_version], "build", "-f", str(spec.script),
-               "-d", str(out), *options, *map(str, spec.packages)]
+    command = [sys.executable, "-m", PYTHONFMU[spec.fmi_version], "build", "-f",
+               str(spec.script.resolve()), "-d", str(out.resolve()), *options,
+               *(str(p.resolve()) for p in spec.packages)]
     done = subprocess.run(command, capture_output=True, text=True, cwd=ROOT)
     fmu = out / f"{spec.identifier}.fmu"
     if done.returncode != 0 or not fmu.exists():
@@ -239,12 +242,13 @@ def third_party_imports(spec: FmuSpec) -> list[str]:
     imports (numpy for the controllers), found by importing it in a child process."""
     own = {_module_name(package) for package in spec.packages} - {None} | \
         set(PYTHONFMU.values())
-    folders = sorted({str(p.parent) for p in spec.packages} | {str(spec.script.parent)})
+    folders = sorted({str(p.resolve().parent) for p in spec.packages}
+                     | {str(spec.script.resolve().parent)})
     probe = (
         "import sys, runpy\n"
         f"sys.path[:0] = {folders!r}\n"
         "before = set(sys.modules)\n"
-        f"runpy.run_path({str(spec.script)!r})\n"
+        f"runpy.run_path({str(spec.script.resolve())!r})\n"
         "top = {m.split('.')[0] for m in set(sys.modules) - before}\n"
         f"print(','.join(sorted(m for m in top if m not in sys.stdlib_module_names "
         f"and not m.startswith('_') and m not in {sorted(own)!r})))\n")
