@@ -4,6 +4,7 @@ status codes instead of exceptions, and the FMU's log messages."""
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -171,6 +172,46 @@ def auv_fmi(*args: str, cwd: Path, timeout: float = 600) -> subprocess.Completed
                           timeout=timeout)
     assert done.returncode not in CRASHES, done.stderr
     return done
+
+
+VALGRIND = shutil.which("valgrind")
+#: glibc's loader's known false positive (an $ORIGIN rpath, numpy's), nothing else
+SUPPRESSIONS = Path(__file__).parent / "data" / "valgrind.supp"
+
+
+def run_host(host: Path, args: list[str], env: dict[str, str], valgrind: bool = False,
+             timeout: float = 600) -> subprocess.CompletedProcess:
+    """Run a native host (``valgrind=True``: under memcheck, the known false positive
+    suppressed, its exit status the host's); it must never crash."""
+    prefix = [VALGRIND, "--error-exitcode=0", f"--suppressions={SUPPRESSIONS}"]
+    if valgrind:
+        env = {**env, "PYTHONMALLOC": "malloc"}  # valgrind cannot follow Python's allocator
+    done = subprocess.run([*(prefix if valgrind else []), str(host), *args], env=env,
+                          capture_output=True, text=True, timeout=timeout)
+    assert done.returncode not in CRASHES, done.stderr[-4000:]
+    return done
+
+
+def memcheck(host: Path, args: list[str], env: dict[str, str], suppressed: bool = True
+             ) -> tuple[subprocess.CompletedProcess, str]:
+    """Run a native host under memcheck with the full leak check, any error or definite
+    leak making exit status 9 (``suppressed``: the known false positive left out): the
+    run and its ERROR SUMMARY line."""
+    options = ["--error-exitcode=9", "--leak-check=full", "--errors-for-leak-kinds=definite",
+               *([f"--suppressions={SUPPRESSIONS}"] if suppressed else [])]
+    done = subprocess.run([VALGRIND, *options, str(host), *args], capture_output=True,
+                          text=True, timeout=900, env=env)
+    return done, summary_line(done.stderr)
+
+
+def invalid_accesses(valgrind_output: str) -> list[str]:
+    """valgrind's invalid reads, writes and frees, and mismatched frees."""
+    return re.findall(r"^==\d+== (Invalid (?:read|write|free)[^\n]*|Mismatched free[^\n]*)",
+                      valgrind_output, re.MULTILINE)
+
+
+def summary_line(valgrind_output: str) -> str:
+    return re.search(r"ERROR SUMMARY: [^\n]*", valgrind_output).group(0)
 
 
 def once_per_session(tmp_path_factory, name: str, compute):

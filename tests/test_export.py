@@ -28,7 +28,7 @@ from auv_fmi.runners.native import compile_host, minimal_environment
 from auv_fmi.runners.native import fmu_args as host_args
 from master import simulate
 from master.errors import SimulationError
-from tests.fmu_tools import Instance, auv_fmi, system
+from tests.fmu_tools import VALGRIND, Instance, auv_fmi, invalid_accesses, run_host, system
 
 if not sys.platform.startswith("linux") or shutil.which("cc") is None:
     pytest.skip("auv-fmi export's status bridge and launcher need Linux and a C compiler "
@@ -42,9 +42,6 @@ EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 SLAVES = {"Wave": (EXAMPLES / "wave.py", ()),
           "Smoothed": (DATA / "smoothed.py", (DATA / "lowpass_gain.py",)),
           "Ranged": (DATA / "ranged.py", ()), "EveryType": (DATA / "every_type.py", ())}
-VALGRIND = shutil.which("valgrind")
-SUPPRESSIONS = Path(__file__).parent / "data" / "valgrind.supp"
-CRASHES = (134, 139, -6, -11)
 
 
 @pytest.fixture(scope="module")
@@ -68,16 +65,6 @@ def test_each_exported_fmu_is_packaged_as_the_projects_are(exported):
     assert (exported["Wave"].parent / "Wave_OspModelDescription.xml").is_file()  # --osp
 
 
-def _run_host(host: Path, args: list[str], env: dict, valgrind: bool = False):
-    prefix = [VALGRIND, "--error-exitcode=0", f"--suppressions={SUPPRESSIONS}"]
-    if valgrind:
-        env = {**env, "PYTHONMALLOC": "malloc"}  # valgrind cannot follow Python's allocator
-    done = subprocess.run([*(prefix if valgrind else []), str(host), *args], env=env,
-                          capture_output=True, text=True, timeout=900)
-    assert done.returncode not in CRASHES, done.stderr[-4000:]
-    return done
-
-
 @pytest.fixture(scope="module")
 def host_and_args(exported, tmp_path_factory):
     """The native host and its arguments for every exported FMU in one process."""
@@ -91,7 +78,8 @@ def host_and_args(exported, tmp_path_factory):
 
 def test_twenty_clean_runs_in_the_native_host_in_a_minimal_environment(host_and_args):
     host, args, folder = host_and_args
-    runs = [_run_host(host, ["--steps", "100", *args], minimal_environment(folder))
+    runs = [run_host(host, ["--steps", "100", *args], minimal_environment(folder),
+                     timeout=900)
             for _ in range(20)]
     failed = [(r.returncode, r.stderr[-2000:]) for r in runs
               if r.returncode != 0 or f"{len(SLAVES)} FMU(s)" not in r.stdout
@@ -102,14 +90,11 @@ def test_twenty_clean_runs_in_the_native_host_in_a_minimal_environment(host_and_
 @pytest.mark.skipif(VALGRIND is None, reason="valgrind is not installed")
 def test_valgrind_finds_no_invalid_access(host_and_args):
     host, args, folder = host_and_args
-    done = _run_host(host, ["--steps", "20", *args], minimal_environment(folder),
-                     valgrind=True)
+    done = run_host(host, ["--steps", "20", *args], minimal_environment(folder),
+                    valgrind=True, timeout=900)
     assert done.returncode == 0 and f"{len(SLAVES)} FMU(s)" in done.stdout \
         and ": ok" in done.stdout, done.stderr[-4000:]
-    invalid = [line for line in done.stderr.splitlines()
-               if "Invalid read" in line or "Invalid write" in line or "Invalid free" in line
-               or "Mismatched free" in line]
-    assert invalid == [], done.stderr[-6000:]
+    assert invalid_accesses(done.stderr) == [], done.stderr[-6000:]
 
 
 #: what each FMU gives at t = 1 s with its default values (its own equations)

@@ -7,8 +7,6 @@ valgrind in the plain C loop."""
 from __future__ import annotations
 
 import re
-import shutil
-import subprocess
 
 import numpy as np
 import pytest
@@ -26,6 +24,7 @@ from auv_fmi.packaging.build import (
 from auv_fmi.packaging.fmi3_edition import EditionError, model_description
 from master import simulate
 from master.errors import MasterError
+from tests.fmu_tools import VALGRIND, memcheck
 
 pytestmark = pytest.mark.skipif(not have_c_toolchain(), reason="needs a C compiler and cmake")
 TYPES = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean"}
@@ -191,7 +190,7 @@ def test_int32_and_boolean_variables_and_a_wrong_token(fmu_dir, tmp_path):
         wrong.instantiate()
 
 
-@pytest.mark.skipif(shutil.which("valgrind") is None, reason="valgrind is not installed")
+@pytest.mark.skipif(VALGRIND is None, reason="valgrind is not installed")
 def test_valgrind_finds_nothing_in_the_editions_in_the_c_loop(paper_ssd, tmp_path, capsys):
     """All seven editions under valgrind in the plain C loop, started with a minimal
     environment: paper_native_fmi3.ssd for 5 s and the realistic loop's editions for 2 s
@@ -207,11 +206,8 @@ def test_valgrind_finds_nothing_in_the_editions_in_the_c_loop(paper_ssd, tmp_pat
                          ("realistic_native_fmi3_valgrind.ssd", 2.0)):
         arguments, _ = loop_arguments(systems / system, "linux64", stop, tmp_path / system)
         assert sum(a == "--fmu3" for a in arguments) == (3 if "paper" in system else 7)
-        done = subprocess.run(["valgrind", "--error-exitcode=9", "--leak-check=full",
-                               "--errors-for-leak-kinds=definite", str(host), *arguments],
-                              capture_output=True, text=True, timeout=900,
-                              env=minimal_environment(tmp_path))
-        summary = re.search(r"ERROR SUMMARY: [^\n]*", done.stderr).group(0)
+        done, summary = memcheck(host, arguments, minimal_environment(tmp_path),
+                                 suppressed=False)
         with capsys.disabled():
             print(f"\n{system} ({stop:g} s) under valgrind: {summary}")
         assert done.returncode == 0, done.stderr[-3000:]

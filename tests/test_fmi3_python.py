@@ -8,7 +8,6 @@ is in tests/test_fmu_state.py, their validation by fmutool in tests/test_validat
 from __future__ import annotations
 
 import re
-import shutil
 import subprocess
 import zipfile
 from pathlib import Path
@@ -31,6 +30,7 @@ from auv_fmi.packaging.export import BuildError, fmi3_script
 from master import simulate
 from master.errors import MasterError
 from tests.conftest import DATA
+from tests.fmu_tools import VALGRIND, memcheck
 
 TYPES = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean"}
 EDITIONS = {spec.identifier: two.identifier for spec, two in zip(FMUS3, FMUS)}
@@ -227,7 +227,7 @@ def test_the_bridge_sets_the_step_outputs_pythonfmu3_leaves(lab, tmp_path):
     slave.freeInstance()
 
 
-@pytest.mark.skipif(shutil.which("valgrind") is None, reason="valgrind is not installed")
+@pytest.mark.skipif(VALGRIND is None, reason="valgrind is not installed")
 def test_valgrind_finds_nothing_in_the_plain_c_loop(paper_ssd, tmp_path, capsys):
     """The three editions, Python started by the FMI 3.0 bridge, 0.2 s of the paper's
     loop under valgrind memcheck: no error (the known loader false positive suppressed),
@@ -238,12 +238,7 @@ def test_valgrind_finds_nothing_in_the_plain_c_loop(paper_ssd, tmp_path, capsys)
     host = compile_host(tmp_path / "loop_host", source=SOURCE)
     arguments, _ = loop_arguments(paper_ssd.with_name("paper_fmi3_python.ssd"), "linux64",
                                   0.2, tmp_path / "unpacked")
-    done = subprocess.run(["valgrind", "--error-exitcode=9", "--leak-check=full",
-                           "--errors-for-leak-kinds=definite",
-                           f"--suppressions={DATA / 'valgrind.supp'}", str(host), *arguments],
-                          capture_output=True, text=True, timeout=900,
-                          env=minimal_environment(tmp_path))
-    summary = re.search(r"ERROR SUMMARY: [^\n]*", done.stderr).group(0)
+    done, summary = memcheck(host, arguments, minimal_environment(tmp_path))
     with capsys.disabled():
         print(f"\npaper_fmi3_python.ssd (0.2 s) under valgrind: {summary}")
     assert done.returncode == 0, done.stderr[-3000:]

@@ -6,7 +6,6 @@ variable to set."""
 
 from __future__ import annotations
 
-import re
 import shutil
 import site
 import subprocess
@@ -26,14 +25,20 @@ from auv_fmi.packaging.build import (
 )
 from auv_fmi.runners.native import compile_host, minimal_environment
 from auv_fmi.runners.native import fmu_args as host_args
-from tests.fmu_tools import auv_fmi, once_per_session
+from tests.fmu_tools import (
+    VALGRIND,
+    auv_fmi,
+    invalid_accesses,
+    once_per_session,
+    run_host,
+    summary_line,
+)
 
 if not sys.platform.startswith("linux"):
     pytest.skip("the status bridge and this host are for Linux", allow_module_level=True)
 if shutil.which("cc") is None and shutil.which("gcc") is None:
     pytest.skip("no C compiler: the FMUs have no status bridge", allow_module_level=True)
 
-SUPPRESSIONS = Path(__file__).parent / "data" / "valgrind.supp"
 #: every FMI 2.0 FMU that auv-fmi build makes (the host is an FMI 2.0 host)
 NAMES = [spec.identifier for spec in FMUS] + ([name for name in C_FMUS
                                                if c_fmu_version(name) == "2.0"]
@@ -43,8 +48,6 @@ PYTHON_FMUS = [spec.identifier for spec in FMUS]
 #: slower): with the host's constant inputs, 100 steps (1 s) take the same paths as 1000
 #: (the first sample and the steady steps after it); the C FMUs run 1000
 PYTHON_STEPS = ["--steps", "100"]
-VALGRIND = shutil.which("valgrind")
-CRASHES = (134, 139, -6, -11)
 
 #: The paper's ports: a vehicle at rest at the origin, the helix reference at t = 0, and
 #: a constant thrust for the plants.
@@ -72,26 +75,6 @@ def unzipped(fmu_dir, tmp_path_factory) -> dict[str, Path]:
 
 def fmu_args(folder: Path) -> list[str]:
     return host_args(folder, PAPER_INPUTS)
-
-
-def run_host(host: Path, args: list[str], env: dict[str, str], valgrind: bool = False,
-             timeout: float = 600) -> subprocess.CompletedProcess:
-    prefix = [VALGRIND, "--error-exitcode=0", f"--suppressions={SUPPRESSIONS}"]
-    if valgrind:
-        env = {**env, "PYTHONMALLOC": "malloc"}  # valgrind cannot follow Python's allocator
-    done = subprocess.run([*(prefix if valgrind else []), str(host), *args], env=env,
-                          capture_output=True, text=True, timeout=timeout)
-    assert done.returncode not in CRASHES, done.stderr[-4000:]
-    return done
-
-
-def invalid_accesses(valgrind_output: str) -> list[str]:
-    return re.findall(r"^==\d+== (Invalid (?:read|write|free)[^\n]*|Mismatched free[^\n]*)",
-                      valgrind_output, re.MULTILINE)
-
-
-def summary_line(valgrind_output: str) -> str:
-    return re.search(r"ERROR SUMMARY: [^\n]*", valgrind_output).group(0)
 
 
 def twenty_runs(host: Path, args: list[str], folder: Path) -> list[dict]:
