@@ -23,7 +23,8 @@ import pytest
 from fmpy import read_model_description
 from fmpy.validation import validate_fmu
 
-from auv_fmi.packaging.export import ExportError, export
+from auv_fmi.packaging import export as export_module
+from auv_fmi.packaging.export import ExportError, compile_bridge, export
 from auv_fmi.runners.native import compile_host, minimal_environment
 from auv_fmi.runners.native import fmu_args as host_args
 from master import simulate
@@ -254,6 +255,17 @@ def test_the_command_line_exports_and_refuses(tmp_path):
     done = auv_fmi("export", str(tmp_path / "missing.py"), cwd=tmp_path)
     assert done.returncode == 1
     assert done.stderr.strip() == f"auv-fmi export: {tmp_path / 'missing.py'}: no such file"
+
+
+@pytest.mark.parametrize("version, later", [
+    ("2", "as fmi2Discard at the first step instead of fmi2Error"),
+    ("3", "as fmi3Error at the first step instead of at initialisation")])
+def test_without_a_compiler_the_warning_says_how_errors_show(version, later, tmp_path,
+                                                             monkeypatch, caplog):
+    monkeypatch.setattr(export_module.shutil, "which", lambda name: None)
+    assert compile_bridge(tmp_path, version) is None
+    assert f"FMI {version}.0 FMUs are built without the status bridge; their errors show " \
+        f"{later}" in caplog.text
 
 
 def test_relative_paths_are_the_callers_not_the_projects(tmp_path):

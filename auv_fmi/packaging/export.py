@@ -217,9 +217,11 @@ def compile_bridge(workdir: Path, fmi_version: str = "2") -> Path | None:
     Python's headers; None if that is not possible here."""
     compiler = shutil.which("cc") or shutil.which("gcc")
     if not sys.platform.startswith("linux") or compiler is None:
-        log.warning("no C compiler (or not Linux): FMUs are built without the status bridge; "
-                    "their errors show as fmi2Discard instead of fmi2Error, and a native "
-                    "host must provide Python itself (docs/importing.md)")
+        later = ("as fmi2Discard at the first step instead of fmi2Error" if fmi_version == "2"
+                 else "as fmi3Error at the first step instead of at initialisation")
+        log.warning("no C compiler (or not Linux): FMI %s.0 FMUs are built without the status "
+                    "bridge; their errors show %s, and a native host must provide Python "
+                    "itself (docs/importing.md)", fmi_version, later)
         return None
     target = workdir / f"status_bridge{'3' if fmi_version == '3' else ''}.so"
     sources = BRIDGE_SOURCES[fmi_version]
